@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(psfc
+  VERSION 0.1.0
+  DESCRIPTION "Fuzzy context rules for behaviour blending, tuned by particle swarm optimisation"
+  LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(CTest)
+include(GNUInstallDirs)
+
+option(PSFC_WERROR "Treat warnings as errors" OFF)
+set(PSFC_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+
+# Determinism: the same seed gives the same bits on every machine of this kind. No fused
+# multiply-add contraction, no -ffast-math, no -march=native.
+string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" "fast-math" _psfc_fast_math)
+if(NOT _psfc_fast_math EQUAL -1)
+  message(FATAL_ERROR "psfc: -ffast-math breaks bit-identical results; remove it from CMAKE_CXX_FLAGS")
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(PSFC_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(PSFC_SANITIZE)
+  add_compile_options(-fsanitize=${PSFC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PSFC_SANITIZE})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(NLopt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(libpso)
+add_subdirectory(libcdb)
+add_subdirectory(evaluator)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+# --- Install: libraries, public headers, tools and a CMake package for find_package(psfc) ---
+install(EXPORT psfcTargets
+  NAMESPACE psfc::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/psfc)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/psfcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/psfcConfig.cmake CONTENT [[
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(nlohmann_json 3.10)
+find_dependency(OpenMP COMPONENTS CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/psfcTargets.cmake)
+]] @ONLY)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/psfcConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/psfcConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/psfc)

@@ -1,0 +1,1 @@
+# libcdb: filled by its issue

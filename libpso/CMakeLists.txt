@@ -1,0 +1,1 @@
+# libpso: filled by its issue

@@ -1,0 +1,1 @@
+# tests/cdb: filled by its issue

@@ -1,0 +1,1 @@
+# tests/eval: filled by its issue

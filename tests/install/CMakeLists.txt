@@ -1,0 +1,1 @@
+# tests/install: filled by its issue

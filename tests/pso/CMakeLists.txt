@@ -1,0 +1,1 @@
+# tests/pso: filled by its issue
