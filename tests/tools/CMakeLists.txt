@@ -1,1 +1,4 @@
-# tests/tools: filled by its issue
+# Tests of the command-line tools, one file per tool.
+include(${CMAKE_CURRENT_SOURCE_DIR}/baseline.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/optimize.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/eval.cmake OPTIONAL)
