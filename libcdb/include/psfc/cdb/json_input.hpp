@@ -1,0 +1,131 @@
+#pragma once
+// Strict JSON input: every fault names the file, the JSON pointer of the fault and what was
+// expected, and keys nobody asked about are errors (a typo must not be silently ignored).
+// Reused by the evaluator for fields and experiments.
+//
+//   nlohmann::json doc = psfc::cdb::read_json_file("field01.json");
+//   psfc::cdb::JsonObjectReader root(doc, "field01.json");
+//   std::string name = root.string("name");
+//   double limit = root.number_or("time_limit_s", 60.0, {.min = 0.0, .min_exclusive = true});
+//   auto start = root.numbers<3>("start");
+//   root.finish();                       // throws on any key not read above
+//
+// Tools catch InputError, print what() as one line and exit with status 2.
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace psfc::cdb {
+
+// A fault in an input file. what() is "FILE: JSON_PATH: message"; the path is a JSON pointer
+// (RFC 6901, "/bbcs/0/codes/obs/2"), shown as "(root)" for the document itself.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string json_path, std::string message);
+  const std::string& file() const noexcept { return file_; }            // as given to the reader
+  const std::string& json_path() const noexcept { return json_path_; }  // "" = whole document
+  const std::string& message() const noexcept { return message_; }      // what was wrong/expected
+
+ private:
+  std::string file_;
+  std::string json_path_;
+  std::string message_;
+};
+
+// Reads and parses a JSON file. A missing file, a directory, an unreadable file, a parse error
+// (reported with line and column) or a key given twice in one object give InputError.
+nlohmann::json read_json_file(const std::filesystem::path& path);
+
+// Parses JSON text with the same checks; `file` only names the source in errors.
+nlohmann::json parse_json_text(std::string_view text, const std::string& file);
+
+// Writes `contents` to a temporary file next to `path`, then renames it over `path`, so a
+// reader never sees a half-written file. Throws std::runtime_error naming the path on failure.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+// Appends one reference token to a JSON pointer, escaping '~' and '/' (RFC 6901).
+std::string json_pointer_append(const std::string& pointer, std::string_view token);
+std::string json_pointer_append(const std::string& pointer, std::size_t index);
+
+// Constraints on a number. Every number must be finite (NaN and infinities are rejected).
+struct NumberLimits {
+  double min = -std::numeric_limits<double>::infinity();  // lower bound (inclusive by default)
+  double max = std::numeric_limits<double>::infinity();   // upper bound (inclusive by default)
+  bool min_exclusive = false;                             // true: the value must exceed min
+  bool max_exclusive = false;                             // true: the value must be below max
+};
+inline constexpr NumberLimits kNonNegative{.min = 0.0};
+inline constexpr NumberLimits kPositive{.min = 0.0, .min_exclusive = true};
+
+// Checks a JSON value against the limits; throws InputError at `pointer` otherwise.
+double checked_number(const nlohmann::json& value, const std::string& file,
+                      const std::string& pointer, const NumberLimits& limits = {});
+
+// Walks one JSON object. Each getter marks its key as read; finish() then rejects every key that
+// no getter asked about. Getters without a default throw when the key is missing.
+class JsonObjectReader {
+ public:
+  // Throws InputError at `pointer` when `object` is not a JSON object.
+  JsonObjectReader(const nlohmann::json& object, std::string file, std::string pointer = "");
+
+  bool has(std::string_view key) const;           // present (does not mark the key as read)
+  const nlohmann::json& value(std::string_view key);  // required, any type, marked as read
+  const nlohmann::json* optional_value(std::string_view key);  // nullptr when absent
+
+  double number(std::string_view key, const NumberLimits& limits = {});
+  double number_or(std::string_view key, double fallback, const NumberLimits& limits = {});
+  int integer(std::string_view key, int min = std::numeric_limits<int>::min(),
+              int max = std::numeric_limits<int>::max());
+  int integer_or(std::string_view key, int fallback, int min = std::numeric_limits<int>::min(),
+                 int max = std::numeric_limits<int>::max());
+  bool boolean(std::string_view key);
+  bool boolean_or(std::string_view key, bool fallback);
+  std::string string(std::string_view key);
+  std::string string_or(std::string_view key, std::string fallback);
+  // One of `choices`; the error lists them.
+  std::string choice(std::string_view key, const std::vector<std::string>& choices);
+  std::string choice_or(std::string_view key, std::string fallback,
+                        const std::vector<std::string>& choices);
+  // An array of exactly N numbers, each within limits.
+  template <std::size_t N>
+  std::array<double, N> numbers(std::string_view key, const NumberLimits& limits = {}) {
+    std::array<double, N> out{};
+    const std::vector<double> got = number_array(key, N, limits);
+    for (std::size_t i = 0; i < N; ++i) out[i] = got[i];
+    return out;
+  }
+  // An array of numbers; `expected_size` 0 = any length.
+  std::vector<double> number_array(std::string_view key, std::size_t expected_size = 0,
+                                   const NumberLimits& limits = {});
+  const nlohmann::json& array(std::string_view key);    // required JSON array
+  JsonObjectReader object(std::string_view key);        // required nested object
+  // Throws InputError naming the first key that no getter read, listing the known keys.
+  void finish() const;
+
+  std::string pointer(std::string_view key) const;  // JSON pointer of a member
+  const std::string& pointer() const noexcept { return pointer_; }
+  const std::string& file() const noexcept { return file_; }
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  [[noreturn]] void fail_here(const std::string& message) const;
+
+ private:
+  const nlohmann::json* object_;
+  std::string file_;
+  std::string pointer_;
+  std::vector<std::string> read_;  // keys asked about (present or not)
+  void mark(std::string_view key);
+};
+
+// A short name for a JSON value's type in messages ("a string", "an array", ...).
+std::string json_type_name(const nlohmann::json& value);
+
+}  // namespace psfc::cdb

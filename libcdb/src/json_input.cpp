@@ -1,0 +1,380 @@
+#include "psfc/cdb/json_input.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+#include <unistd.h>
+
+namespace psfc::cdb {
+
+namespace {
+
+std::string shown_path(const std::string& pointer) { return pointer.empty() ? "(root)" : pointer; }
+
+std::string in_quotes(std::string_view s) {
+  std::string out(1, '"');
+  out.append(s);
+  out.push_back('"');
+  return out;
+}
+
+std::string format_number(double x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+std::string describe_limits(const NumberLimits& limits) {
+  const bool has_min = std::isfinite(limits.min);
+  const bool has_max = std::isfinite(limits.max);
+  if (has_min && has_max) {
+    return "a number in " + std::string(limits.min_exclusive ? "(" : "[") +
+           format_number(limits.min) + ", " + format_number(limits.max) +
+           (limits.max_exclusive ? ")" : "]");
+  }
+  if (has_min) {
+    return "a number " + std::string(limits.min_exclusive ? "> " : ">= ") + format_number(limits.min);
+  }
+  if (has_max) {
+    return "a number " + std::string(limits.max_exclusive ? "< " : "<= ") + format_number(limits.max);
+  }
+  return "a finite number";
+}
+
+// Tracks where the parser is, so that a duplicate key can be reported with its JSON pointer.
+struct DuplicateKeyCheck {
+  struct Frame {
+    bool is_array = false;
+    std::size_t index = 0;        // next element index (arrays)
+    std::string key;              // last key read (objects)
+    std::set<std::string> keys;   // keys seen (objects)
+    std::string pointer;
+  };
+  std::string file;
+  std::vector<Frame> frames;
+
+  std::string child_pointer() const {
+    if (frames.empty()) return "";
+    const Frame& top = frames.back();
+    return top.is_array ? json_pointer_append(top.pointer, top.index)
+                        : json_pointer_append(top.pointer, top.key);
+  }
+  void element_done() {
+    if (!frames.empty() && frames.back().is_array) ++frames.back().index;
+  }
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start: {
+        Frame frame;
+        frame.is_array = event == E::array_start;
+        frame.pointer = child_pointer();
+        frames.push_back(std::move(frame));
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames.pop_back();
+        element_done();
+        break;
+      case E::key: {
+        Frame& top = frames.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second) {
+          throw InputError(file, json_pointer_append(top.pointer, top.key),
+                           "key " + in_quotes(top.key) + " is given twice in the same object");
+        }
+        break;
+      }
+      case E::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+InputError::InputError(std::string file, std::string json_path, std::string message)
+    : std::runtime_error(file + ": " + shown_path(json_path) + ": " + message),
+      file_(std::move(file)),
+      json_path_(std::move(json_path)),
+      message_(std::move(message)) {}
+
+std::string json_pointer_append(const std::string& pointer, std::string_view token) {
+  std::string out = pointer;
+  out += '/';
+  for (char c : token) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string json_pointer_append(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+std::string json_type_name(const nlohmann::json& value) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::object: return "an object";
+    case nlohmann::json::value_t::array: return "an array";
+    case nlohmann::json::value_t::string: return "a string";
+    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned: return "an integer";
+    case nlohmann::json::value_t::number_float: return "a number";
+    case nlohmann::json::value_t::binary: return "binary data";
+    case nlohmann::json::value_t::discarded: return "nothing";
+  }
+  return "an unknown value";
+}
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& file) {
+  DuplicateKeyCheck check;
+  check.file = file;
+  try {
+    return nlohmann::json::parse(text.begin(), text.end(), std::ref(check));
+  } catch (const nlohmann::json::parse_error& e) {
+    // what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
+    // keep the part a person needs.
+    std::string message = e.what();
+    const auto at = message.find("] ");
+    if (at != std::string::npos) message = message.substr(at + 2);
+    throw InputError(file, "", message);
+  }
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    throw InputError(file, "", "cannot read the file: it does not exist");
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(file, "", "cannot read the file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, "", std::string("cannot open the file: ") + std::strerror(errno));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(file, "", "cannot read the file");
+  const std::string text = buffer.str();
+  return parse_json_text(text, file);
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path temp = path;
+  temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      throw std::runtime_error(path.string() + ": cannot create the temporary file " +
+                               temp.string() + ": " + std::strerror(errno));
+    }
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      throw std::runtime_error(path.string() + ": cannot write " + temp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw std::runtime_error(path.string() + ": cannot rename the temporary file into place: " +
+                             ec.message());
+  }
+}
+
+double checked_number(const nlohmann::json& value, const std::string& file,
+                      const std::string& pointer, const NumberLimits& limits) {
+  if (!value.is_number()) {
+    throw InputError(file, pointer, "expected " + describe_limits(limits) + ", got " +
+                                        json_type_name(value));
+  }
+  const double x = value.get<double>();
+  const bool below = limits.min_exclusive ? !(x > limits.min) : !(x >= limits.min);
+  const bool above = limits.max_exclusive ? !(x < limits.max) : !(x <= limits.max);
+  if (!std::isfinite(x) || below || above) {
+    throw InputError(file, pointer,
+                     "expected " + describe_limits(limits) + ", got " + format_number(x));
+  }
+  return x;
+}
+
+JsonObjectReader::JsonObjectReader(const nlohmann::json& object, std::string file,
+                                   std::string pointer)
+    : object_(&object), file_(std::move(file)), pointer_(std::move(pointer)) {
+  if (!object.is_object()) fail_here("expected an object, got " + json_type_name(object));
+}
+
+void JsonObjectReader::mark(std::string_view key) {
+  if (std::find(read_.begin(), read_.end(), key) == read_.end()) read_.emplace_back(key);
+}
+
+bool JsonObjectReader::has(std::string_view key) const { return object_->contains(key); }
+
+std::string JsonObjectReader::pointer(std::string_view key) const {
+  return json_pointer_append(pointer_, key);
+}
+
+void JsonObjectReader::fail(std::string_view key, const std::string& message) const {
+  throw InputError(file_, pointer(key), message);
+}
+
+void JsonObjectReader::fail_here(const std::string& message) const {
+  throw InputError(file_, pointer_, message);
+}
+
+const nlohmann::json* JsonObjectReader::optional_value(std::string_view key) {
+  mark(key);
+  const auto it = object_->find(key);
+  return it == object_->end() ? nullptr : &*it;
+}
+
+const nlohmann::json& JsonObjectReader::value(std::string_view key) {
+  const nlohmann::json* v = optional_value(key);
+  if (v == nullptr) fail_here("missing required key " + in_quotes(key));
+  return *v;
+}
+
+double JsonObjectReader::number(std::string_view key, const NumberLimits& limits) {
+  return checked_number(value(key), file_, pointer(key), limits);
+}
+
+double JsonObjectReader::number_or(std::string_view key, double fallback,
+                                   const NumberLimits& limits) {
+  const nlohmann::json* v = optional_value(key);
+  return v == nullptr ? fallback : checked_number(*v, file_, pointer(key), limits);
+}
+
+int JsonObjectReader::integer(std::string_view key, int min, int max) {
+  const nlohmann::json& v = value(key);
+  const std::string range = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!v.is_number_integer()) fail(key, "expected " + range + ", got " + json_type_name(v));
+  const bool is_unsigned = v.is_number_unsigned();
+  const auto as_signed = is_unsigned ? 0 : v.get<std::int64_t>();
+  const auto as_unsigned = is_unsigned ? v.get<std::uint64_t>() : 0;
+  if ((is_unsigned && as_unsigned > static_cast<std::uint64_t>(max)) ||
+      (!is_unsigned && (as_signed < min || as_signed > max))) {
+    fail(key, "expected " + range + ", got " + v.dump());
+  }
+  return is_unsigned ? static_cast<int>(as_unsigned) : static_cast<int>(as_signed);
+}
+
+int JsonObjectReader::integer_or(std::string_view key, int fallback, int min, int max) {
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
+  return integer(key, min, max);
+}
+
+bool JsonObjectReader::boolean(std::string_view key) {
+  const nlohmann::json& v = value(key);
+  if (!v.is_boolean()) fail(key, "expected true or false, got " + json_type_name(v));
+  return v.get<bool>();
+}
+
+bool JsonObjectReader::boolean_or(std::string_view key, bool fallback) {
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
+  return boolean(key);
+}
+
+std::string JsonObjectReader::string(std::string_view key) {
+  const nlohmann::json& v = value(key);
+  if (!v.is_string()) fail(key, "expected a string, got " + json_type_name(v));
+  return v.get<std::string>();
+}
+
+std::string JsonObjectReader::string_or(std::string_view key, std::string fallback) {
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+std::string JsonObjectReader::choice(std::string_view key, const std::vector<std::string>& choices) {
+  std::string got = string(key);
+  if (std::find(choices.begin(), choices.end(), got) == choices.end()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + in_quotes(c);
+    fail(key, "expected one of " + list + ", got " + in_quotes(got));
+  }
+  return got;
+}
+
+std::string JsonObjectReader::choice_or(std::string_view key, std::string fallback,
+                                        const std::vector<std::string>& choices) {
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
+  return choice(key, choices);
+}
+
+std::vector<double> JsonObjectReader::number_array(std::string_view key, std::size_t expected_size,
+                                                   const NumberLimits& limits) {
+  const nlohmann::json& v = array(key);
+  if (expected_size != 0 && v.size() != expected_size) {
+    fail(key, "expected an array of " + std::to_string(expected_size) + " numbers, got " +
+                  std::to_string(v.size()) + " elements");
+  }
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.push_back(checked_number(v[i], file_, json_pointer_append(pointer(key), i), limits));
+  }
+  return out;
+}
+
+const nlohmann::json& JsonObjectReader::array(std::string_view key) {
+  const nlohmann::json& v = value(key);
+  if (!v.is_array()) fail(key, "expected an array, got " + json_type_name(v));
+  return v;
+}
+
+JsonObjectReader JsonObjectReader::object(std::string_view key) {
+  return JsonObjectReader(value(key), file_, pointer(key));
+}
+
+void JsonObjectReader::finish() const {
+  for (const auto& item : object_->items()) {
+    const std::string& key = item.key();
+    if (std::find(read_.begin(), read_.end(), key) == read_.end()) {
+      std::string known;
+      for (const auto& k : read_) known += (known.empty() ? "" : ", ") + in_quotes(k);
+      fail(key, "unknown key " + in_quotes(key) + " (known keys here: " + known + ")");
+    }
+  }
+}
+
+}  // namespace psfc::cdb
