@@ -31,9 +31,10 @@
 //        LEFT_FREER = up(b; 0, balance_band)
 //        rules: CLEAR&LEFT_FREER, CLEAR&BALANCED, CLEAR&RIGHT_FREER, VERY_NEAR&LEFT_FREER,
 //               VERY_NEAR&BALANCED, VERY_NEAR&RIGHT_FREER
-//        When the diagonals balance, obs goes straight while clear and turns on the spot
-//        counter-clockwise when very near (a fixed tie-break: within about 0.07 m of balance
-//        the very-near rules may turn toward the slightly nearer side).
+//        When the diagonals balance, obs goes straight (slowly) while clear and turns on the
+//        spot counter-clockwise when very near. That fixed tie-break means that, very near and
+//        within |balance| < balance_band / 3 (0.1 m), obs may turn toward the slightly nearer
+//        side; while clear, omega always has the sign of the balance.
 //
 // If no rule fires (only possible with hand-made parameters that leave gaps), the output is (0, 0).
 
@@ -79,10 +80,10 @@ struct WallParams {
   double reference_m = 0.5;       // distance held from the wall, body surface [m] (SPEC §4.6)
   double distance_band_m = 0.2;   // CLOSE is 1 at reference - band, FAR at reference + band [m]
   double angle_band_m = 0.15;     // |front - rear| at which TOWARD / AWAY are 1 [m]
-  std::array<double, 9> v_mps = {0.25, 0.3, 0.35,   // CLOSE: toward, parallel, away [m/s]
+  std::array<double, 9> v_mps = {0.15, 0.25, 0.35,  // CLOSE: toward, parallel, away [m/s]
                                  0.3, 0.4, 0.3,     // HOLD
                                  0.35, 0.3, 0.25};  // FAR
-  std::array<double, 9> omega_radps = {-0.8, -0.4, 0.0,  // CLOSE: turn away from the wall
+  std::array<double, 9> omega_radps = {-1.0, -0.5, 0.0,  // CLOSE: turn away from the wall
                                        -0.4, 0.0, 0.4,   // HOLD: align with it
                                        0.0, 0.4, 0.8};   // FAR: turn toward it [rad/s]
   friend bool operator==(const WallParams&, const WallParams&) = default;
@@ -98,7 +99,7 @@ struct ObsParams {
   double omega_clear_turn_radps = 0.8;       // CLEAR & LEFT_FREER (RIGHT_FREER: negated) [rad/s]
   double omega_clear_balanced_radps = 0.0;   // CLEAR & BALANCED [rad/s]
   double omega_very_near_turn_radps = 1.0;   // VERY_NEAR & LEFT_FREER (RIGHT_FREER: negated)
-  double omega_very_near_balanced_radps = 1.0;  // VERY_NEAR & BALANCED: the tie-break [rad/s]
+  double omega_very_near_balanced_radps = 0.5;  // VERY_NEAR & BALANCED: the tie-break [rad/s]
   friend bool operator==(const ObsParams&, const ObsParams&) = default;
 };
 

@@ -1,0 +1,61 @@
+// The hot path allocates nothing: a counting global operator new around Controller::command
+// and Controller::step on varied percepts.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "psfc/cdb/cdb.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace psfc::cdb;
+
+TEST_CASE("Controller::command and step do not allocate", "[controller][allocation]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> range(0.1, 1.5), pos(-3, 3), ang(-3.2, 3.2);
+  std::vector<Percept> percepts(2000);
+  for (auto& p : percepts) {
+    for (auto& s : p.sonar_m) s = range(rng);
+    p.x_m = pos(rng);
+    p.y_m = pos(rng);
+    p.heading_rad = ang(rng);
+    p.target_x_m = pos(rng);
+    p.target_y_m = pos(rng);
+  }
+  const Controller controller(sfcr());
+  RuleTable product = sfcr();
+  product.t_norm = TNorm::product;
+  const Controller product_controller(product);
+  // The counter works: a vector allocates.
+  const long before_check = g_allocations.load();
+  { std::vector<int> v(10); (void)v; }
+  REQUIRE(g_allocations.load() > before_check);
+
+  const long before = g_allocations.load();
+  double sink = 0.0;
+  for (const auto& p : percepts) {
+    sink += controller.command(p).v_mps;
+    sink += product_controller.command(p).omega_radps;
+    sink += controller.step(p).weights[3];
+  }
+  const long after = g_allocations.load();
+  CHECK(after - before == 0);
+  CHECK(sink != 0.0);
+}
