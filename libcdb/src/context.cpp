@@ -8,8 +8,10 @@ namespace psfc::cdb {
 
 double wrap_angle_rad(double angle_rad) noexcept {
   // remainder() is exact and lands in [-pi, pi]; -pi is moved to +pi so the range is (-pi, pi].
-  double r = std::remainder(angle_rad, 2.0 * std::numbers::pi);
-  if (r <= -std::numbers::pi) r += 2.0 * std::numbers::pi;
+  constexpr double pi = std::numbers::pi;
+  if (angle_rad > -pi && angle_rad <= pi) return angle_rad;  // the common case, exact
+  double r = std::remainder(angle_rad, 2.0 * pi);
+  if (r <= -pi) r += 2.0 * pi;
   return r;
 }
 
@@ -21,7 +23,8 @@ ContextInputs context_inputs(const Percept& p) noexcept {
   x.d_right_m = std::min({s[11], s[12], s[13]});
   const double dx = p.target_x_m - p.x_m;
   const double dy = p.target_y_m - p.y_m;
-  x.d_goal_m = std::hypot(dx, dy);
+  // sqrt, not hypot: field coordinates cannot overflow, and sqrt is several times faster.
+  x.d_goal_m = std::sqrt(dx * dx + dy * dy);
   // At the target itself the bearing is undefined; atan2(0, 0) = 0 reads as "aligned".
   x.delta_goal_rad = wrap_angle_rad(std::atan2(dy, dx) - p.heading_rad);
   return x;

@@ -145,7 +145,7 @@ TEST_CASE("obs turns away from the nearer side and slows", "[behaviours][obs]") 
   CHECK(c.v_mps < 0.5);
 }
 
-TEST_CASE("lwall holds 0.5 m: no turn at the reference, turns back otherwise", "[behaviours][wall]") {
+TEST_CASE("lwall holds 0.5 m: no turn at the reference and turns back otherwise", "[behaviours][wall]") {
   const WallParams& w = kDefaults.wall;
   for (TNorm t : {TNorm::min, TNorm::product}) {
     CHECK(lwall_command(w, 0.5, 0.0, t).omega_radps == 0.0);
@@ -288,7 +288,7 @@ TEST_CASE("SFCR with the four behaviours reaches targets in simple rooms", "[con
   CHECK(across.collisions == 0);
 }
 
-TEST_CASE("behaviour parameters: vector round trip, names, bounds, validation", "[behaviours][params]") {
+TEST_CASE("behaviour parameters: vector round trip with names and bounds and validation", "[behaviours][params]") {
   const BehaviourParams p;
   const std::vector<double> v = p.to_vector();
   const auto names = BehaviourParams::parameter_names();

@@ -94,7 +94,7 @@ TEST_CASE("the sonars outside sonars_read never change the command", "[context][
   }
 }
 
-TEST_CASE("target distance and bearing, wrapped to (-pi, pi]", "[context]") {
+TEST_CASE("target distance and bearing wrapped to the half-open range -pi to pi", "[context]") {
   Percept p = free_space();
   p.x_m = 1.0;
   p.y_m = 2.0;
@@ -219,7 +219,7 @@ TEST_CASE("particle lengths are 5 (1 + popcount(bbc))", "[rule_codes]") {
   CHECK_THROWS_AS(particle_length(-1), std::invalid_argument);
 }
 
-TEST_CASE("particles split into the active behaviours in the order obs, lwall, rwall, goal", "[rule_codes]") {
+TEST_CASE("particles split into the active behaviours in the order obs lwall rwall goal", "[rule_codes]") {
   // bbc5 = obs + rwall + goal: 15 codes.
   const std::vector<int> particle = {1, 0, 0, 0, -1,   // obs
                                      0, 0, 1, -1, 0,   // rwall

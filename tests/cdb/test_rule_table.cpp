@@ -147,7 +147,7 @@ TEST_CASE("a subset table takes the other bbcs from its base", "[rule_table]") {
   CHECK(small.from_file == std::array<bool, 8>{false, false, false, true, false, false, false, false});
 }
 
-TEST_CASE("JSON round trip is exact, in memory and through a file", "[rule_table]") {
+TEST_CASE("JSON round trip is exact in memory and through a file", "[rule_table]") {
   std::mt19937_64 rng(99);
   for (int i = 0; i < 20; ++i) {
     const RuleTable t = random_table(rng);
@@ -168,7 +168,7 @@ TEST_CASE("JSON round trip is exact, in memory and through a file", "[rule_table
   CHECK(again.from_file == std::array<bool, 8>{true, true, true, true, true, true, true, true});
 }
 
-TEST_CASE("the saved text is readable: fixed orders, one code vector per line", "[rule_table]") {
+TEST_CASE("the saved text is readable: fixed orders and one code vector per line", "[rule_table]") {
   const std::string text = rule_table_text(sfcr());
   CHECK_THAT(text, Catch::StartsWith("{\n  \"format\": \"psfc-rule-table\",\n  \"version\": 1,"));
   CHECK_THAT(text, Catch::Contains("\"inputs\": [\"d_front\", \"d_left\", \"d_right\", \"d_goal\", \"delta_goal\"]"));
@@ -185,7 +185,7 @@ TEST_CASE("the saved text is readable: fixed orders, one code vector per line", 
   CHECK(load_rule_table(dir / "t.json") == [] { RuleTable t = sfcr(); t.from_file.fill(true); return t; }());
 }
 
-TEST_CASE("bad tables name the file, the JSON path and the fault", "[rule_table][bad-input]") {
+TEST_CASE("bad tables name the file and the JSON path and the fault", "[rule_table][bad-input]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   expect_error(with([](json& j) { j["format"] = "psfc-rules"; }), "/format", "expected \"psfc-rule-table\"");
   expect_error(with([](json& j) { j.erase("format"); }), "", "missing required key \"format\"");
@@ -247,7 +247,7 @@ TEST_CASE("bad tables name the file, the JSON path and the fault", "[rule_table]
                "unknown key \"gaol\"");
 }
 
-TEST_CASE("file faults: missing, a directory, bad JSON, duplicate keys", "[rule_table][bad-input]") {
+TEST_CASE("file faults: missing file or a directory or bad JSON or duplicate keys", "[rule_table][bad-input]") {
   const fs::path missing = scratch_dir() / "no-such-table.json";
   CHECK_THROWS_WITH(load_rule_table(missing), missing.string() + ": (root): cannot read the file: it does not exist");
   CHECK_THROWS_WITH(load_rule_table(scratch_dir()), Catch::EndsWith("it is a directory"));
@@ -272,7 +272,7 @@ TEST_CASE("file faults: missing, a directory, bad JSON, duplicate keys", "[rule_
                     bad_code.string() + ": /bbcs/0/codes/goal/2: expected a rule code -1, 0 or 1, got 3");
 }
 
-TEST_CASE("the strict reader: typed getters, defaults, unknown keys", "[json_input]") {
+TEST_CASE("the strict reader: typed getters and defaults and unknown keys", "[json_input]") {
   const json j = json::parse(R"({"name": "f", "size": [10, 10], "limit": 5, "flag": true, "sub": {"x": 1}})");
   JsonObjectReader r(j, "f.json");
   CHECK(r.string("name") == "f");

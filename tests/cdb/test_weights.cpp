@@ -53,7 +53,7 @@ TEST_CASE("the paper's example particle in free space: only the goal has weight"
   CHECK(t.command.omega_radps == 0.0);
 }
 
-TEST_CASE("weights with min and with product, by hand", "[weights]") {
+TEST_CASE("weights with min and with product by hand", "[weights]") {
   const std::array<double, 5> mu = {0.25, 0.5, 0.8, 1.0, 0.0};
   const RuleCode a = {1, -1, 1, 0, 0};  // 0.25, 1-0.5, 0.8
   CHECK(rule_weight(a, mu, TNorm::min) == 0.25);
@@ -68,7 +68,7 @@ TEST_CASE("weights with min and with product, by hand", "[weights]") {
   CHECK(rule_weight(d, mu, TNorm::product) == Approx(0.6).epsilon(1e-15));
 }
 
-TEST_CASE("an all-zero code has weight 0, not the T-norm's identity", "[weights]") {
+TEST_CASE("an all-zero code has weight 0 and not the T-norm identity", "[weights]") {
   const RuleCode zero = {0, 0, 0, 0, 0};
   for (const auto& mu : {std::array<double, 5>{0, 0, 0, 0, 0}, std::array<double, 5>{1, 1, 1, 1, 1},
                          std::array<double, 5>{0.3, 0.9, 0.1, 0.5, 0.7}}) {
@@ -102,7 +102,7 @@ TEST_CASE("eq. 6 fusion by hand", "[fusion]") {
   }
 }
 
-TEST_CASE("every weight zero: the command is (0, 0) and the step says so", "[controller]") {
+TEST_CASE("every weight zero: the command is zero and the step says so", "[controller]") {
   RuleTable table = sfcr();
   table.bbcs[0].codes[3] = {0, 0, 0, 0, 0};  // bbc0: goal never fires
   const Controller controller(table);
@@ -126,7 +126,7 @@ TEST_CASE("behaviours the bbc does not activate get weight 0 whatever their code
   CHECK(t.weights[3] == 1.0);
 }
 
-TEST_CASE("the controller's step follows SPEC 4.2-4.4, recomputed independently", "[controller]") {
+TEST_CASE("the controller step follows SPEC 4.2-4.4 recomputed independently", "[controller]") {
   // SFCR by hand: obs = NEAR(d_front), lwall = NEAR(d_left), rwall = NEAR(d_right),
   // goal = min(1-NEAR(d_front), 1-NEAR(d_left), 1-NEAR(d_right)); active by bbc.
   const Controller controller(sfcr());
