@@ -26,7 +26,7 @@ namespace {
 // The fused command depends only on the positive-weight behaviours, so both paths agree bit for bit.
 template <bool kTrace>
 Command run_step(const RuleTable& table, const BehaviourParams& params, const Percept& percept,
-                 StepTrace* trace) noexcept {
+                 StepTrace* trace, StepSummary* summary = nullptr) noexcept {
   const ContextInputs x = context_inputs(percept);
   const std::array<double, kInputCount> mu = context_memberships(x, table.memberships);
   const int bbc = bbc_of(mu, table.bbc_threshold);                  // SPEC §4.2
@@ -50,6 +50,7 @@ Command run_step(const RuleTable& table, const BehaviourParams& params, const Pe
     trace->behaviour_commands = commands;
     trace->zero_weight = fused.zero_weight;
   }
+  if (summary != nullptr) *summary = {fused.command, x, bbc, fused.zero_weight};
   return fused.command;
 }
 
@@ -57,6 +58,12 @@ Command run_step(const RuleTable& table, const BehaviourParams& params, const Pe
 
 Command Controller::command(const Percept& percept) const noexcept {
   return run_step<false>(table_, behaviours_, percept, nullptr);
+}
+
+StepSummary Controller::summary(const Percept& percept) const noexcept {
+  StepSummary out{};
+  run_step<false>(table_, behaviours_, percept, nullptr, &out);
+  return out;
 }
 
 StepTrace Controller::step(const Percept& percept) const noexcept {

@@ -125,6 +125,15 @@ void BM_cdb_command(benchmark::State& state) {
 }
 BENCHMARK(BM_cdb_command);
 
+void BM_cdb_summary(benchmark::State& state) {
+  const Controller controller(sfcr());
+  for (auto _ : state) {
+    for (const Percept& p : percepts()) benchmark::DoNotOptimize(controller.summary(p));
+  }
+  per_step(state);
+}
+BENCHMARK(BM_cdb_summary);
+
 void BM_cdb_step_trace(benchmark::State& state) {
   const Controller controller(sfcr());
   for (auto _ : state) {

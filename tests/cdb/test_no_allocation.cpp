@@ -54,6 +54,7 @@ TEST_CASE("Controller::command and step do not allocate", "[controller][allocati
     sink += controller.command(p).v_mps;
     sink += product_controller.command(p).omega_radps;
     sink += controller.step(p).weights[3];
+    sink += controller.summary(p).inputs.d_goal_m;
   }
   const long after = g_allocations.load();
   CHECK(after - before == 0);

@@ -111,6 +111,7 @@ TEST_CASE("every weight zero: the command is zero and the step says so", "[contr
   CHECK(t.zero_weight);
   CHECK(t.command == Command{0.0, 0.0});
   CHECK(controller.command(free_space_percept()) == Command{0.0, 0.0});
+  CHECK(controller.summary(free_space_percept()).zero_weight);
   // The goal's own command is still reported.
   CHECK(t.behaviour_commands[3].v_mps == 0.5);
 }
@@ -159,10 +160,16 @@ TEST_CASE("the controller step follows SPEC 4.2-4.4 recomputed independently", "
       REQUIRE(t.command.v_mps == Approx(sv / sw).margin(1e-12).epsilon(0));
       REQUIRE(t.command.omega_radps == Approx(so / sw).margin(1e-12).epsilon(0));
     }
-    // command() is the hot path of the same step: identical bits.
+    // command() and summary() are the hot paths of the same step: identical bits.
     const Command c = controller.command(p);
     REQUIRE(c.v_mps == t.command.v_mps);
     REQUIRE(c.omega_radps == t.command.omega_radps);
+    const StepSummary s = controller.summary(p);
+    REQUIRE(s.command == t.command);
+    REQUIRE(s.bbc == t.bbc);
+    REQUIRE(s.zero_weight == t.zero_weight);
+    REQUIRE(s.inputs.d_left_m == t.inputs.d_left_m);
+    REQUIRE(s.inputs.d_goal_m == t.inputs.d_goal_m);
   }
   for (int k = 0; k < 8; ++k) CHECK(seen[k] > 0);  // the sample covered every bbc
 }

@@ -23,6 +23,15 @@ struct StepTrace {
   bool zero_weight;                                         // every weight 0: command (0, 0)
 };
 
+// What a rollout needs per step besides the command (SPEC §6 fitness: d_left/d_right for the
+// wall term, d_goal for reaching, the zero-weight count), at the cost of command().
+struct StepSummary {
+  Command command;       // fused (eq. 6), identical to command()
+  ContextInputs inputs;  // x of SPEC §2
+  int bbc;               // 0..7
+  bool zero_weight;      // every weight 0: command (0, 0) (SPEC §4.3)
+};
+
 class Controller {
  public:
   // Throws std::invalid_argument when the behaviour parameters fail validate().
@@ -30,6 +39,8 @@ class Controller {
 
   // Hot path: no allocation, no I/O. Only behaviours with a positive weight are evaluated.
   Command command(const Percept& percept) const noexcept;
+  // The same command plus what the fitness needs; no allocation, no I/O.
+  StepSummary summary(const Percept& percept) const noexcept;
   // The same command (bit for bit) plus diagnostics; every behaviour's command is evaluated.
   StepTrace step(const Percept& percept) const noexcept;
 
