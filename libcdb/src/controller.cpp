@@ -10,12 +10,20 @@ namespace psfc::cdb {
 
 Controller::Controller(RuleTable table, BehaviourParams behaviours)
     : table_(std::move(table)), behaviours_(behaviours) {
+  validate(table_);
   behaviours_.validate();
 }
 
 void Controller::set_bbc_rules(int bbc, const BbcRules& rules) {
   if (bbc < 0 || bbc >= kBbcCount) {
     throw std::invalid_argument("set_bbc_rules: bbc " + std::to_string(bbc) + " is outside 0..7");
+  }
+  for (const RuleCode& code : rules.codes) {
+    for (std::int8_t c : code) {
+      if (c < -1 || c > 1) {
+        throw std::invalid_argument("set_bbc_rules: code " + std::to_string(c) + " is outside {-1, 0, 1}");
+      }
+    }
   }
   table_.bbcs[bbc] = rules;
 }

@@ -1,6 +1,7 @@
 #include "psfc/cdb/rule_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -170,6 +171,33 @@ RuleTable named_table(std::string_view name) {
   std::string known;
   for (const auto& n : named_table_names()) known += (known.empty() ? "" : ", ") + in_quotes(n);
   throw std::invalid_argument("unknown rule table " + in_quotes(name) + " (known: " + known + ")");
+}
+
+void validate(const RuleTable& table) {
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("rule table \"" + table.name + "\": " + what);
+  };
+  const Memberships& m = table.memberships;
+  const std::pair<const char*, NearTerm> terms[] = {
+      {"d_front", m.d_front}, {"d_left", m.d_left}, {"d_right", m.d_right}, {"d_goal", m.d_goal}};
+  for (const auto& [name, t] : terms) {
+    if (!(std::isfinite(t.a_m) && std::isfinite(t.b_m) && t.a_m >= 0.0 && t.a_m < t.b_m)) {
+      fail(std::string("NEAR of ") + name + " needs 0 <= a < b, got a = " + std::to_string(t.a_m) +
+           ", b = " + std::to_string(t.b_m));
+    }
+  }
+  if (!(std::isfinite(m.aligned_c_rad) && m.aligned_c_rad > 0.0)) fail("ALIGNED needs c > 0");
+  if (!(table.bbc_threshold >= 0.0 && table.bbc_threshold < 1.0)) fail("bbc_threshold must be in [0, 1)");
+  for (int k = 0; k < kBbcCount; ++k) {
+    for (int b = 0; b < kBehaviourCount; ++b) {
+      for (std::int8_t c : table.bbcs[k].codes[b]) {
+        if (c < -1 || c > 1) {
+          fail("bbc " + std::to_string(k) + " " + std::string(kBehaviourNames[b]) + ": code " +
+               std::to_string(c) + " is outside {-1, 0, 1}");
+        }
+      }
+    }
+  }
 }
 
 nlohmann::json to_json(const RuleTable& table) { return nlohmann::json(ordered(table)); }

@@ -112,6 +112,26 @@ TEST_CASE("SFCR is SPEC 4.5 in every bbc", "[rule_table]") {
   CHECK_THROWS_WITH(named_table("ffcr"), Catch::Contains("unknown rule table \"ffcr\"") && Catch::Contains("\"sfcr\""));
 }
 
+TEST_CASE("tables built in code are checked by the Controller", "[rule_table][controller]") {
+  RuleTable t = sfcr();
+  t.memberships.d_left = {0.8, 0.8};
+  CHECK_THROWS_WITH(Controller(t), Catch::Contains("NEAR of d_left needs 0 <= a < b"));
+  t = sfcr();
+  t.memberships.aligned_c_rad = 0.0;
+  CHECK_THROWS_WITH(Controller(t), Catch::Contains("ALIGNED needs c > 0"));
+  t = sfcr();
+  t.bbc_threshold = 1.0;
+  CHECK_THROWS_AS(Controller(t), std::invalid_argument);
+  t = sfcr();
+  t.bbcs[6].codes[1][2] = 3;
+  CHECK_THROWS_WITH(Controller(t), Catch::Contains("bbc 6 lwall: code 3 is outside {-1, 0, 1}"));
+  Controller c(sfcr());
+  BbcRules bad;
+  bad.codes[3][0] = -2;
+  CHECK_THROWS_AS(c.set_bbc_rules(0, bad), std::invalid_argument);
+  CHECK(c.rules().bbcs[0] == sfcr().bbcs[0]);  // unchanged after the refusal
+}
+
 TEST_CASE("a hand-written table loads as written", "[rule_table]") {
   const RuleTable t = rule_table_from_json(valid_table_json(), "t.json");
   CHECK(t.name == "hand-made");
@@ -298,6 +318,11 @@ TEST_CASE("the strict reader: typed getters and defaults and unknown keys", "[js
   JsonObjectReader infinite(inf, "g.json", "/deep");
   CHECK_THROWS_WITH(infinite.number("x"), "g.json: /deep/x: expected a finite number, got inf");
   CHECK(json_pointer_append("/a", "b/c~d") == "/a/b~1c~0d");
+  const json walls = json::parse(R"({"walls": [[0, 0, 1, 1], [2, 2, 3, 3]], "bad": [[0, 0, 1], [1, 2, 3, "x"]]})");
+  JsonObjectReader w(walls, "w.json");
+  CHECK(w.number_tuples<4>("walls") == std::vector<std::array<double, 4>>{{0, 0, 1, 1}, {2, 2, 3, 3}});
+  CHECK_THROWS_WITH(w.number_tuples<4>("bad"), "w.json: /bad/0: expected an array of 4 numbers, got 3 elements");
+  CHECK_THROWS_WITH(w.number_tuples<3>("bad"), "w.json: /bad/1: expected an array of 3 numbers, got 4 elements");
 }
 
 TEST_CASE("write_file_atomically replaces the file and reports failures", "[json_input]") {

@@ -34,7 +34,8 @@ struct StepSummary {
 
 class Controller {
  public:
-  // Throws std::invalid_argument when the behaviour parameters fail validate().
+  // Throws std::invalid_argument when the table fails validate(const RuleTable&) or the
+  // behaviour parameters fail BehaviourParams::validate().
   explicit Controller(RuleTable table, BehaviourParams behaviours = {});
 
   // Hot path: no allocation, no I/O. Only behaviours with a positive weight are evaluated.
@@ -46,7 +47,8 @@ class Controller {
 
   const RuleTable& rules() const noexcept { return table_; }
   const BehaviourParams& behaviours() const noexcept { return behaviours_; }
-  // The optimiser swaps one bbc's codes; throws std::invalid_argument for a bbc outside 0..7.
+  // The optimiser swaps one bbc's codes; throws std::invalid_argument for a bbc outside 0..7
+  // or a code outside {-1, 0, 1}.
   // Codes of behaviours the bbc does not activate are ignored (they get weight 0).
   void set_bbc_rules(int bbc, const BbcRules& rules);
 

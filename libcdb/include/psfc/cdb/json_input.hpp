@@ -66,6 +66,9 @@ struct NumberLimits {
 inline constexpr NumberLimits kNonNegative{.min = 0.0};
 inline constexpr NumberLimits kPositive{.min = 0.0, .min_exclusive = true};
 
+// A short name for a JSON value's type in messages ("a string", "an array", ...).
+std::string json_type_name(const nlohmann::json& value);
+
 // Checks a JSON value against the limits; throws InputError at `pointer` otherwise.
 double checked_number(const nlohmann::json& value, const std::string& file,
                       const std::string& pointer, const NumberLimits& limits = {});
@@ -103,6 +106,21 @@ class JsonObjectReader {
     for (std::size_t i = 0; i < N; ++i) out[i] = got[i];
     return out;
   }
+  // An array of arrays of exactly N numbers each, e.g. wall segments [[x1, y1, x2, y2], ...].
+  template <std::size_t N>
+  std::vector<std::array<double, N>> number_tuples(std::string_view key, const NumberLimits& limits = {}) {
+    const nlohmann::json& v = array(key);
+    std::vector<std::array<double, N>> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string at = json_pointer_append(pointer(key), i);
+      if (!v[i].is_array() || v[i].size() != N) {
+        throw InputError(file_, at, "expected an array of " + std::to_string(N) + " numbers, got " +
+                                        (v[i].is_array() ? std::to_string(v[i].size()) + " elements" : json_type_name(v[i])));
+      }
+      for (std::size_t j = 0; j < N; ++j) out[i][j] = checked_number(v[i][j], file_, json_pointer_append(at, j), limits);
+    }
+    return out;
+  }
   // An array of numbers; `expected_size` 0 = any length.
   std::vector<double> number_array(std::string_view key, std::size_t expected_size = 0,
                                    const NumberLimits& limits = {});
@@ -124,8 +142,5 @@ class JsonObjectReader {
   std::vector<std::string> read_;  // keys asked about (present or not)
   void mark(std::string_view key);
 };
-
-// A short name for a JSON value's type in messages ("a string", "an array", ...).
-std::string json_type_name(const nlohmann::json& value);
 
 }  // namespace psfc::cdb

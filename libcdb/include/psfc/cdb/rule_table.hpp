@@ -50,6 +50,11 @@ RuleTable sfcr();
 RuleTable named_table(std::string_view name);
 std::vector<std::string> named_table_names();
 
+// Throws std::invalid_argument naming the fault for a table that no file could hold: NEAR with
+// a < 0 or a >= b, c <= 0, theta outside [0, 1), a code outside {-1, 0, 1}, non-finite numbers.
+// The Controller checks its table with this.
+void validate(const RuleTable& table);
+
 // Reads a rule table file; every fault is an InputError naming the file and JSON path.
 RuleTable load_rule_table(const std::filesystem::path& path);
 // Writes all eight bbcs, atomically (temporary file + rename).
