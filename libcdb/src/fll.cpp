@@ -1,5 +1,6 @@
 #include "psfc/cdb/fll.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,12 +10,12 @@ namespace psfc::cdb {
 
 namespace {
 
+// Shortest text that reads back as the same double (fuzzylite parses it with strtod).
 std::string num(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  return std::string(buffer, end);
 }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -68,7 +68,18 @@ nlohmann::ordered_json ordered(const RuleTable& table) {
 void print(const nlohmann::ordered_json& j, int indent, std::string& out) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-  if (j.is_object() && !j.empty()) {
+  const auto all_plain = [](const auto& container) {
+    return std::none_of(container.begin(), container.end(), [](const auto& e) { return e.is_structured(); });
+  };
+  if (j.is_object() && !j.empty() && j.size() <= 3 && all_plain(j)) {  // {"a": 0.8, "b": 1.2}
+    out += "{";
+    bool first = true;
+    for (const auto& item : j.items()) {
+      out += (first ? "" : ", ") + nlohmann::ordered_json(item.key()).dump() + ": " + item.value().dump();
+      first = false;
+    }
+    out += "}";
+  } else if (j.is_object() && !j.empty()) {
     out += "{\n";
     bool first = true;
     for (const auto& item : j.items()) {
@@ -79,8 +90,7 @@ void print(const nlohmann::ordered_json& j, int indent, std::string& out) {
     }
     out += "\n" + pad + "}";
   } else if (j.is_array() && !j.empty()) {
-    const bool flat = std::none_of(j.begin(), j.end(), [](const auto& e) { return e.is_structured(); });
-    if (flat) {
+    if (all_plain(j)) {
       out += "[";
       for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump();
       out += "]";

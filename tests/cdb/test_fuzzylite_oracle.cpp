@@ -286,7 +286,7 @@ TEST_CASE("FLL export: fuzzylite imports it and reproduces libcdb", "[fll][fuzzy
   // The names a fuzzylite user sees.
   const std::string goal = to_fll(BehaviourParams{}, Behaviour::goal);
   CHECK_THAT(goal, Catch::Contains("Engine: goal"));
-  CHECK_THAT(goal, Catch::Contains("term: near Trapezoid -inf -inf 0.29999999999999999 1"));
+  CHECK_THAT(goal, Catch::Contains("term: near Trapezoid -inf -inf 0.3 1"));
   CHECK_THAT(goal, Catch::Contains("defuzzifier: WeightedAverage TakagiSugeno"));
   CHECK_THAT(goal, Catch::Contains("rule: if d_goal is far and delta_goal is ahead then v is far_ahead and omega is far_ahead"));
   CHECK_THAT(to_fll(BehaviourParams{}, Behaviour::rwall), Catch::Contains("InputVariable: d_right"));

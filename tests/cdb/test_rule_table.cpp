@@ -194,6 +194,7 @@ TEST_CASE("the saved text is readable: fixed orders and one code vector per line
   CHECK_THAT(text, Catch::Contains("\"inputs\": [\"d_front\", \"d_left\", \"d_right\", \"d_goal\", \"delta_goal\"]"));
   CHECK_THAT(text, Catch::Contains("\"obs\": [1, 0, 0, 0, 0]"));
   CHECK_THAT(text, Catch::Contains("\"goal\": [-1, -1, -1, 0, 0]"));
+  CHECK_THAT(text, Catch::Contains("\"d_front\": {\"a\": 0.8, \"b\": 1.2}"));
   // No temporary file is left behind by the atomic save.
   const fs::path dir = scratch_dir() / "atomic";
   fs::create_directories(dir);
@@ -240,7 +241,7 @@ TEST_CASE("bad tables name the file and the JSON path and the fault", "[rule_tab
   expect_error(with([](json& j) { j["memberships"]["delta_goal"]["c"] = 0.0; }), "/memberships/delta_goal/c",
                "expected a number in (0, 3.14");
   expect_error(with([](json& j) { j["memberships"]["delta_goal"]["c"] = 1e300; }), "/memberships/delta_goal/c",
-               "got 1.0000000000000001e+300");
+               "got 1e+300");
   expect_error(with([](json& j) { j["bbc_threshold"] = 1.0; }), "/bbc_threshold", "expected a number in [0, 1)");
   expect_error(with([](json& j) { j["bbc_threshold"] = -0.5; }), "/bbc_threshold", "got -0.5");
   expect_error(with([](json& j) { j["t_norm"] = "max"; }), "/t_norm", "expected one of \"min\", \"product\"");

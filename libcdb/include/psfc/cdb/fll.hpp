@@ -12,7 +12,7 @@ namespace psfc::cdb {
 // Trapezoids with infinite vertices), OutputVariables v and omega with one Constant term per
 // rule, WeightedAverage TakagiSugeno defuzzifiers (default 0 when no rule fires, as libcdb), and
 // one RuleBlock with the given conjunction (Minimum or AlgebraicProduct). Numbers are written
-// with 17 significant digits, so the engine reproduces libcdb exactly.
+// in their shortest round-trip form, so the engine reproduces libcdb exactly.
 std::string to_fll(const BehaviourParams& params, Behaviour behaviour, TNorm conjunction);
 // The same with params.t_norm.
 std::string to_fll(const BehaviourParams& params, Behaviour behaviour);
