@@ -4,7 +4,7 @@
 // constant consequents for v and omega, a rule fires with the T-norm (BehaviourParams::t_norm,
 // min by default, independent of the context rules' T-norm) of its antecedent memberships, and
 // the output is the firing-weighted average of the consequents. Every consequent is within
-// 0 <= v <= 0.5 m/s and |omega| <= 1 rad/s, so every output is (a convex combination).
+// 0 <= v <= 0.5 m/s and |omega| <= 1 rad/s, so every output is too (it is a convex combination).
 //
 // Terms used below ("down(x; full, zero)" = 1 for x <= full, linear, 0 for x >= zero;
 // "up(x; zero, full)" = its mirror; "tri(x; a, b, c)" = triangle with peak at b):
@@ -25,7 +25,9 @@
 // rwall  the exact mirror of lwall: the same WallParams on d_right and sonar -67.5 minus sonar
 //        -112.5, with omega negated.
 // obs    inputs d_front [m] and the front balance, min(sonar 22.5, 45 deg) minus
-//        min(sonar -22.5, -45 deg) [m] (> 0: the left diagonal is freer)
+//        min(sonar -22.5, -45 deg) [m] (> 0: the left diagonal is freer). SPEC §4.6 names the
+//        two diagonal distances as inputs; obs reads both but, as a deviation, its rules take
+//        their difference, so "turn toward the freer side" is one term.
 //        VERY_NEAR = down(f; very_near_full, very_near_zero), CLEAR = up(...);
 //        RIGHT_FREER = down(b; -balance_band, 0), BALANCED = tri(b; -band, 0, band),
 //        LEFT_FREER = up(b; 0, balance_band)
