@@ -1,0 +1,36 @@
+#include "psfc/eval/field_geometry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace psfc::eval {
+
+FieldGeometry make_field_geometry(double width_m, double height_m, std::span<const Segment> walls,
+                                  std::span<const std::vector<Vec2>> obstacles,
+                                  GridOptions grid_options) {
+  if (!(width_m > 0.0) || !(height_m > 0.0) || !std::isfinite(width_m) || !std::isfinite(height_m)) {
+    throw std::invalid_argument("make_field_geometry: the field size must be positive and finite, got " +
+                                std::to_string(width_m) + " x " + std::to_string(height_m));
+  }
+  FieldGeometry field;
+  field.width_m = width_m;
+  field.height_m = height_m;
+  field.segments = {{{0.0, 0.0}, {width_m, 0.0}},
+                    {{width_m, 0.0}, {width_m, height_m}},
+                    {{width_m, height_m}, {0.0, height_m}},
+                    {{0.0, height_m}, {0.0, 0.0}}};
+  field.segments.insert(field.segments.end(), walls.begin(), walls.end());
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (obstacles[i].size() < 3) {
+      throw std::invalid_argument("make_field_geometry: obstacle " + std::to_string(i) +
+                                  " needs at least 3 vertices, got " + std::to_string(obstacles[i].size()));
+    }
+    const std::vector<Segment> edges = polygon_segments(obstacles[i]);
+    field.segments.insert(field.segments.end(), edges.begin(), edges.end());
+  }
+  field.grid = RaycastGrid(field.segments, grid_options);
+  return field;
+}
+
+}  // namespace psfc::eval
