@@ -126,66 +126,79 @@ RayHit RaycastGrid::cast(Vec2 origin, Vec2 dir, double max_range_m) const noexce
   RayHit best;
   if (columns_ == 0 || !(max_range_m >= 0.0)) return best;
   const double ox = origin.x_m, oy = origin.y_m, dx = dir.x_m, dy = dir.y_m;
-
-  // Clip the ray to the grid's box (slabs); outside it there are no segments.
   const double gx_hi = x0_m_ + columns_ * cell_size_m_;
   const double gy_hi = y0_m_ + rows_ * cell_size_m_;
-  double t_enter = 0.0, t_leave = max_range_m;
-  auto slab = [&](double o, double d, double lo, double hi) {
-    if (d == 0.0) {
-      if (o < lo || o > hi) t_enter = kNoHit;
-      return;
-    }
-    const double inv = 1.0 / d;
-    double t0 = (lo - o) * inv, t1 = (hi - o) * inv;
-    if (t0 > t1) std::swap(t0, t1);
-    t_enter = std::max(t_enter, t0);
-    t_leave = std::min(t_leave, t1);
-  };
-  slab(ox, dx, x0_m_, gx_hi);
-  slab(oy, dy, y0_m_, gy_hi);
-  if (t_enter > t_leave + margin_m_) return best;
+  const double inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;  // ±inf for an axis-parallel ray
 
-  int cx = column_of(ox + t_enter * dx);
-  int cy = row_of(oy + t_enter * dy);
+  // Start cell. The usual case, an origin inside the grid, needs no clipping; otherwise clip
+  // the ray to the grid's box (slabs), since outside it there are no segments.
+  double sx = (ox - x0_m_) * inv_cell_size_, sy = (oy - y0_m_) * inv_cell_size_;
+  if (!(ox >= x0_m_ && ox <= gx_hi && oy >= y0_m_ && oy <= gy_hi)) {
+    double t_enter = 0.0, t_leave = max_range_m;
+    auto slab = [&](double o, double d, double inv, double lo, double hi) {
+      if (d == 0.0) {
+        if (o < lo || o > hi) t_enter = kNoHit;
+        return;
+      }
+      double t0 = (lo - o) * inv, t1 = (hi - o) * inv;
+      if (t0 > t1) std::swap(t0, t1);
+      t_enter = std::max(t_enter, t0);
+      t_leave = std::min(t_leave, t1);
+    };
+    slab(ox, dx, inv_dx, x0_m_, gx_hi);
+    slab(oy, dy, inv_dy, y0_m_, gy_hi);
+    if (t_enter > t_leave + margin_m_) return best;
+    sx = (ox + t_enter * dx - x0_m_) * inv_cell_size_;
+    sy = (oy + t_enter * dy - y0_m_) * inv_cell_size_;
+  }
+  // Truncation is floor here: values below 0 are clamped first.
+  int cx = sx <= 0.0 ? 0 : (sx >= columns_ ? columns_ - 1 : static_cast<int>(sx));
+  int cy = sy <= 0.0 ? 0 : (sy >= rows_ ? rows_ - 1 : static_cast<int>(sy));
+
   // DDA state: the t at which the ray crosses the next column / row boundary.
   const int step_x = dx > 0.0 ? 1 : -1;
   const int step_y = dy > 0.0 ? 1 : -1;
-  const double t_delta_x = dx != 0.0 ? cell_size_m_ / std::fabs(dx) : kNoHit;
-  const double t_delta_y = dy != 0.0 ? cell_size_m_ / std::fabs(dy) : kNoHit;
-  double t_next_x = dx != 0.0 ? (x0_m_ + (cx + (dx > 0.0 ? 1 : 0)) * cell_size_m_ - ox) / dx : kNoHit;
-  double t_next_y = dy != 0.0 ? (y0_m_ + (cy + (dy > 0.0 ? 1 : 0)) * cell_size_m_ - oy) / dy : kNoHit;
+  const double t_delta_x = dx != 0.0 ? cell_size_m_ * std::fabs(inv_dx) : kNoHit;
+  const double t_delta_y = dy != 0.0 ? cell_size_m_ * std::fabs(inv_dy) : kNoHit;
+  double t_next_x = dx != 0.0 ? (x0_m_ + (cx + (dx > 0.0 ? 1 : 0)) * cell_size_m_ - ox) * inv_dx : kNoHit;
+  double t_next_y = dy != 0.0 ? (y0_m_ + (cy + (dy > 0.0 ? 1 : 0)) * cell_size_m_ - oy) * inv_dy : kNoHit;
+  const double t_stop = max_range_m + margin_m_;
 
-  // Mailbox: the segments already tested on this ray, so a segment spanning several cells is
-  // tested once. Bounded; when full, later repeats are simply retested (harmless for a min).
-  constexpr int kMailbox = 32;
-  std::uint32_t tested[kMailbox];
-  int tested_count = 0;
+  // Mailbox: the last segments tested on this ray, so a wall spanning consecutive cells is
+  // tested once. Bounded: once full, the oldest slot is overwritten and a repeat is simply
+  // retested (harmless for a min).
+  constexpr unsigned kMailbox = 8;
+  std::uint32_t tested[kMailbox] = {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
+  unsigned next_slot = 0;
 
+  const Entry* const entries = entries_.data();
+  const std::uint32_t* const begin = cell_begin_.data();
+  const std::size_t stride = static_cast<std::size_t>(columns_);
   for (;;) {
-    for (const Entry& entry : cell(cx, cy)) {
+    const std::size_t c = static_cast<std::size_t>(cy) * stride + static_cast<std::size_t>(cx);
+    for (const Entry* e = entries + begin[c], *end = entries + begin[c + 1]; e != end; ++e) {
       bool seen = false;
-      for (int k = 0; k < tested_count; ++k) seen |= tested[k] == entry.index;
+      for (unsigned k = 0; k < kMailbox; ++k) seen |= tested[k] == e->index;
       if (seen) continue;
-      if (tested_count < kMailbox) tested[tested_count++] = entry.index;
-      const double t = ray_segment_t(ox, oy, dx, dy, entry.wall);
+      tested[next_slot++ % kMailbox] = e->index;
+      const double t = ray_segment_t(ox, oy, dx, dy, e->wall);
       if (t <= max_range_m &&
-          (t < best.t_m || (t == best.t_m && static_cast<int>(entry.index) < best.segment))) {
+          (t < best.t_m || (t == best.t_m && static_cast<int>(e->index) < best.segment))) {
         best.t_m = t;
-        best.segment = static_cast<int>(entry.index);
+        best.segment = static_cast<int>(e->index);
       }
     }
     const double t_exit = std::min(t_next_x, t_next_y);
     // Conservative early exit: every segment not yet tested is hit, if at all, at t ≥ t_exit
     // minus rounding, so a best hit below t_exit − margin cannot be beaten or tied.
-    if (best.t_m < t_exit - margin_m_ || t_exit > max_range_m + margin_m_) return best;
+    if (best.t_m < t_exit - margin_m_ || t_exit > t_stop) return best;
     if (t_next_x < t_next_y) {
       cx += step_x;
-      if (cx < 0 || cx >= columns_) return best;
+      if (static_cast<unsigned>(cx) >= static_cast<unsigned>(columns_)) return best;
       t_next_x += t_delta_x;
     } else {
       cy += step_y;
-      if (cy < 0 || cy >= rows_) return best;
+      if (static_cast<unsigned>(cy) >= static_cast<unsigned>(rows_)) return best;
       t_next_y += t_delta_y;
     }
   }
