@@ -7,6 +7,7 @@ add_library(psfc_eval
   ${CMAKE_CURRENT_LIST_DIR}/src/kinematics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/noise.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/raycast_grid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/sector_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/sonar.cpp)
 add_library(psfc::eval ALIAS psfc_eval)
 set_target_properties(psfc_eval PROPERTIES EXPORT_NAME eval)

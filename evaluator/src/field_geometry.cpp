@@ -8,7 +8,7 @@ namespace psfc::eval {
 
 FieldGeometry make_field_geometry(double width_m, double height_m, std::span<const Segment> walls,
                                   std::span<const std::vector<Vec2>> obstacles,
-                                  GridOptions grid_options) {
+                                  GridOptions grid_options, SectorTableOptions table_options) {
   if (!(width_m > 0.0) || !(height_m > 0.0) || !std::isfinite(width_m) || !std::isfinite(height_m)) {
     throw std::invalid_argument("make_field_geometry: the field size must be positive and finite, got " +
                                 std::to_string(width_m) + " x " + std::to_string(height_m));
@@ -30,6 +30,7 @@ FieldGeometry make_field_geometry(double width_m, double height_m, std::span<con
     field.segments.insert(field.segments.end(), edges.begin(), edges.end());
   }
   field.grid = RaycastGrid(field.segments, grid_options);
+  field.sonar_table = SectorTable(field.segments, field.grid, table_options);
   return field;
 }
 

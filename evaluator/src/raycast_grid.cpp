@@ -35,10 +35,11 @@ bool segment_touches_box(const Segment& s, double x_lo, double y_lo, double x_hi
 
 double RaycastGrid::automatic_cell_size_m(std::size_t segment_count, double width_m,
                                           double height_m) noexcept {
-  (void)segment_count;
-  (void)width_m;
-  (void)height_m;
-  return 0.5;
+  // Measured with bench-eval (BM_SweepCellSize): a sparse 10x10 m office (50 segments) casts
+  // fastest with ~1 m cells, a dense one (400) with ~0.25-0.35 m; 0.7·sqrt(area per segment)
+  // lands there, clamped so that neither the traversal nor the cell lists blow up.
+  const double per_segment_m2 = width_m * height_m / static_cast<double>(std::max<std::size_t>(segment_count, 1));
+  return std::clamp(0.7 * std::sqrt(per_segment_m2), 0.25, 1.0);
 }
 
 RaycastGrid::RaycastGrid(std::span<const Segment> segments, GridOptions options)

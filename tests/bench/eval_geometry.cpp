@@ -4,6 +4,7 @@
 //   bench-eval --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -41,6 +42,29 @@ std::vector<Pose> free_poses(const FieldGeometry& field, int count) {
 
 constexpr int kPoses = 4096;
 
+// A rollout-like trajectory: a wanderer that drives at 0.4 m/s, turns away from the nearer side
+// when something is ahead, and is reverted on contact. Successive poses are 4 cm apart, as in a
+// rollout, so this is the access pattern the simulator really sees.
+std::vector<Pose> wander_trajectory(const FieldGeometry& field, int count) {
+  const RobotParams robot;
+  const SonarRing ring(robot);
+  Pose pose = free_poses(field, 1).front();
+  std::vector<Pose> poses;
+  poses.reserve(static_cast<std::size_t>(count));
+  while (static_cast<int>(poses.size()) < count) {
+    const SonarReadings r = ring.read(field.grid, pose);
+    const double front = std::min({r[0], r[1], r[15]});
+    const double left = std::min({r[2], r[3], r[4]}), right = std::min({r[12], r[13], r[14]});
+    const Velocity command = front < 0.8 ? Velocity{0.05, left > right ? 1.0 : -1.0}
+                                         : Velocity{0.4, 0.3 * (left - right)};
+    const Pose next = integrate_step(pose, command, robot);
+    if (!disc_overlaps_any(field.grid, {next.x_m, next.y_m}, robot.radius_m)) pose = next;
+    else pose.heading_rad = wrap_angle(pose.heading_rad + 0.5);
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
 void add_field_counters(benchmark::State& state, const FieldGeometry& field) {
   state.counters["segments"] = static_cast<double>(field.segments.size());
   state.counters["cell_m"] = field.grid.cell_size_m();
@@ -77,8 +101,27 @@ void BM_RayBruteForce(benchmark::State& state) {
 }
 BENCHMARK(BM_RayBruteForce)->Arg(50)->Arg(400);
 
-// The controller's sweep: 11 sonars x 3 rays. Arg 0: segments; arg 1: 0 office, 1 clutter.
+// The controller's sweep: 11 sonars x 3 rays, through the sector table (the rollout's path).
+// Arg 0: segments; arg 1: 0 office, 1 clutter.
 void BM_SonarSweep(benchmark::State& state) {
+  const FieldGeometry field = make_field(static_cast<int>(state.range(0)),
+                                         state.range(1) == 0 ? Layout::office : Layout::clutter);
+  const std::vector<Pose> poses = free_poses(field, kPoses);
+  const SonarRing ring;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const SonarReadings r = ring.read(field, poses[i++ & (kPoses - 1)]);
+    benchmark::DoNotOptimize(r);
+  }
+  add_field_counters(state, field);
+  state.counters["truncated_lists"] = field.sonar_table.truncated_fraction();
+  state.counters["ns_per_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * 33.0,
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SonarSweep)->ArgsProduct({{50, 100, 200, 400}, {0, 1}});
+
+// The same sweep with every ray through the grid's DDA (no sector table).
+void BM_SonarSweepDda(benchmark::State& state) {
   const FieldGeometry field = make_field(static_cast<int>(state.range(0)),
                                          state.range(1) == 0 ? Layout::office : Layout::clutter);
   const std::vector<Pose> poses = free_poses(field, kPoses);
@@ -92,7 +135,7 @@ void BM_SonarSweep(benchmark::State& state) {
   state.counters["ns_per_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * 33.0,
                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SonarSweep)->ArgsProduct({{50, 100, 200, 400}, {0, 1}});
+BENCHMARK(BM_SonarSweepDda)->ArgsProduct({{50, 400}, {0, 1}});
 
 // All 16 sonars, for comparison with the masked sweep.
 void BM_SonarSweepAll(benchmark::State& state) {
@@ -101,7 +144,7 @@ void BM_SonarSweepAll(benchmark::State& state) {
   const SonarRing ring(RobotParams{}, kAllSonars);
   std::size_t i = 0;
   for (auto _ : state) {
-    const SonarReadings r = ring.read(field.grid, poses[i++ & (kPoses - 1)]);
+    const SonarReadings r = ring.read(field, poses[i++ & (kPoses - 1)]);
     benchmark::DoNotOptimize(r);
   }
   add_field_counters(state, field);
@@ -117,7 +160,7 @@ void BM_SonarSweepNoisy(benchmark::State& state) {
   noise.std_m = 0.01;
   std::uint64_t step = 0;
   for (auto _ : state) {
-    const SonarReadings r = ring.read(field.grid, poses[step & (kPoses - 1)], noise, step);
+    const SonarReadings r = ring.read(field, poses[step & (kPoses - 1)], noise, step);
     ++step;
     benchmark::DoNotOptimize(r);
   }
@@ -137,10 +180,12 @@ void BM_Collision(benchmark::State& state) {
 }
 BENCHMARK(BM_Collision)->Arg(50)->Arg(400);
 
-// The geometry of one robot step: kinematics, collision check, sonar sweep.
+// The geometry of one robot step along a rollout-like trajectory: kinematics, collision check,
+// sonar sweep (arg 0: segments; arg 1: 0 office, 1 clutter).
 void BM_Step(benchmark::State& state) {
-  const FieldGeometry field = make_field(static_cast<int>(state.range(0)), Layout::office);
-  const std::vector<Pose> poses = free_poses(field, kPoses);
+  const FieldGeometry field = make_field(static_cast<int>(state.range(0)),
+                                         state.range(1) == 0 ? Layout::office : Layout::clutter);
+  const std::vector<Pose> poses = wander_trajectory(field, kPoses);
   const RobotParams robot;
   const SonarRing ring(robot);
   std::size_t i = 0;
@@ -148,12 +193,27 @@ void BM_Step(benchmark::State& state) {
     const Pose& p = poses[i++ & (kPoses - 1)];
     Pose next = integrate_step(p, {0.4, 0.3}, robot);
     if (disc_overlaps_any(field.grid, {next.x_m, next.y_m}, robot.radius_m)) next = p;
-    const SonarReadings r = ring.read(field.grid, next);
+    const SonarReadings r = ring.read(field, next);
     benchmark::DoNotOptimize(r);
   }
   add_field_counters(state, field);
 }
-BENCHMARK(BM_Step)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
+BENCHMARK(BM_Step)->ArgsProduct({{50, 100, 200, 400}, {0, 1}});
+
+// The sweep alone along the trajectory (arg 0: segments; arg 1: 0 table, 1 DDA only).
+void BM_SonarSweepTrajectory(benchmark::State& state) {
+  const FieldGeometry field = make_field(static_cast<int>(state.range(0)), Layout::office);
+  const std::vector<Pose> poses = wander_trajectory(field, kPoses);
+  const SonarRing ring;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Pose& p = poses[i++ & (kPoses - 1)];
+    const SonarReadings r = state.range(1) == 0 ? ring.read(field, p) : ring.read(field.grid, p);
+    benchmark::DoNotOptimize(r);
+  }
+  add_field_counters(state, field);
+}
+BENCHMARK(BM_SonarSweepTrajectory)->ArgsProduct({{50, 100, 200, 400}, {0, 1}});
 
 // Sweep cost against the cell size (arg 0: segments, arg 1: cell size in cm).
 void BM_SweepCellSize(benchmark::State& state) {

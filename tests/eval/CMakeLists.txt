@@ -5,6 +5,7 @@ add_executable(test-eval
   test_kinematics.cpp
   test_noise.cpp
   test_raycast_grid.cpp
+  test_sector_table.cpp
   test_sonar.cpp)
 target_link_libraries(test-eval PRIVATE psfc::eval Catch2::Catch2WithMain)
 target_include_directories(test-eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,4 +22,5 @@
 #include "psfc/eval/noise.hpp"
 #include "psfc/eval/raycast_grid.hpp"
 #include "psfc/eval/robot.hpp"
+#include "psfc/eval/sector_table.hpp"
 #include "psfc/eval/sonar.hpp"

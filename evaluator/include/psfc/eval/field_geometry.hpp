@@ -7,6 +7,7 @@
 
 #include "psfc/eval/geometry.hpp"
 #include "psfc/eval/raycast_grid.hpp"
+#include "psfc/eval/sector_table.hpp"
 
 namespace psfc::eval {
 
@@ -16,6 +17,7 @@ struct FieldGeometry {
   double height_m = 10.0;         ///< field extent in y, from 0 [m]
   std::vector<Segment> segments;  ///< the 4 outer walls first (bottom, right, top, left), then the walls, then the obstacles' edges [m]
   RaycastGrid grid;               ///< grid over `segments`; hit indices refer to that list
+  SectorTable sonar_table;        ///< fast path for rays up to the sonar range, over the same segments
 };
 
 /// Index of the first segment after the 4 outer walls.
@@ -27,6 +29,7 @@ inline constexpr int kOuterWallCount = 4;
 [[nodiscard]] FieldGeometry make_field_geometry(double width_m, double height_m,
                                                 std::span<const Segment> walls,
                                                 std::span<const std::vector<Vec2>> obstacles = {},
-                                                GridOptions grid_options = {});
+                                                GridOptions grid_options = {},
+                                                SectorTableOptions table_options = {});
 
 }  // namespace psfc::eval

@@ -54,18 +54,19 @@ inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
   const double bx = s.b.x_m - ox_m, by = s.b.y_m - oy_m;
   const double side_a = dx * ay - dy * ax;
   const double side_b = dx * by - dy * bx;
-  if ((side_a > 0.0 && side_b > 0.0) || (side_a < 0.0 && side_b < 0.0)) return kNoHit;
   const double t_a = ax * dx + ay * dy;
   const double t_b = bx * dx + by * dy;
-  if (side_a == side_b) {  // both 0: collinear
-    if (t_a < 0.0 && t_b < 0.0) return kNoHit;
+  if (side_a == side_b) [[unlikely]] {  // parallel (equal sides) or collinear (both 0)
+    if (side_a != 0.0 || (t_a < 0.0 && t_b < 0.0)) return kNoHit;
     const double t_near = t_a < t_b ? t_a : t_b;
     return t_near > 0.0 ? t_near : 0.0;
   }
+  // Computed for hits and misses alike, then selected: no branch to mispredict on the outcome.
   const double f = side_a / (side_a - side_b);
   const double t = t_a + f * (t_b - t_a);
-  if (t < 0.0) return kNoHit;
-  return t + 0.0;  // −0 → +0
+  const bool same_side = (side_a > 0.0 && side_b > 0.0) | (side_a < 0.0 && side_b < 0.0);
+  const bool miss = same_side | (t < 0.0);
+  return miss ? kNoHit : t + 0.0;  // + 0.0: −0 → +0
 }
 
 [[nodiscard]] inline double ray_segment_t(Vec2 origin, Vec2 dir, const Segment& s) noexcept {

@@ -47,7 +47,8 @@ class RaycastGrid {
   /// metres); equals ray_cast_brute_force over the same segments to the last bit.
   [[nodiscard]] RayHit cast(Vec2 origin, Vec2 dir, double max_range_m) const noexcept;
 
-  /// Cell side chosen when GridOptions::cell_size_m is 0 [m].
+  /// Cell side chosen when GridOptions::cell_size_m is 0 [m]: 0.7·sqrt(area / segments),
+  /// clamped to [0.25, 1] m (1 m for a 50-segment 10x10 m office, 0.35 m at 400 segments).
   [[nodiscard]] static double automatic_cell_size_m(std::size_t segment_count, double width_m,
                                                     double height_m) noexcept;
 

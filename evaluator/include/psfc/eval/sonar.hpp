@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 
+#include "psfc/eval/field_geometry.hpp"
 #include "psfc/eval/geometry.hpp"
 #include "psfc/eval/kinematics.hpp"
 #include "psfc/eval/raycast_grid.hpp"
@@ -40,7 +41,11 @@ class SonarRing {
   /// which is what the controller's unread rear sonars hold (kControllerSonars).
   explicit SonarRing(const RobotParams& robot = {}, SonarMask mask = kControllerSonars);
 
-  /// Readings [m] at the pose; step keys the noise (ignored when noise.std_m is 0).
+  /// Readings [m] at the pose; step keys the noise (ignored when noise.std_m is 0). Casts
+  /// through the field's sector table (DDA fallback); the hot path of a rollout.
+  [[nodiscard]] SonarReadings read(const FieldGeometry& field, const Pose& pose,
+                                   const SonarNoise& noise = {}, std::uint64_t step = 0) const noexcept;
+  /// The same readings, every ray through the grid's DDA (no sector table).
   [[nodiscard]] SonarReadings read(const RaycastGrid& grid, const Pose& pose,
                                    const SonarNoise& noise = {}, std::uint64_t step = 0) const noexcept;
 
@@ -66,6 +71,10 @@ class SonarRing {
   SonarMask mask_;
   std::array<Vec2, kSonarCount> axis_;                                  // (cos, sin) of each bearing
   std::array<std::array<Vec2, kBeamRayCount>, kSonarCount> ray_dir_;    // (cos, sin) of bearing + offset
+  std::array<std::array<double, kBeamRayCount>, kSonarCount> ray_angle_;  // bearing + offset [rad]
+
+  template <class Cast>
+  SonarReadings sweep(const Pose& pose, const SonarNoise& noise, std::uint64_t step, Cast&& cast) const noexcept;
 };
 
 }  // namespace psfc::eval

@@ -1,0 +1,99 @@
+// A precomputed "where could this ray hit first" table for rays of bounded range, the fast path
+// of the sonar sweep (SPEC §2: 33 rays of at most 5 m per step).
+//
+// For every origin cell (a square of cell_size_m) and every direction sector (sector_count
+// equal sectors of the full turn), the table lists the segments that some ray starting in the
+// cell, pointing into the sector, could hit within range_m, sorted by a lower bound on the hit
+// distance, the first list_length of them kept. A cast walks its list, stops as soon as the
+// next bound exceeds the best hit so far, and falls back to the grid's DDA when the list was
+// truncated before that happened. It therefore returns exactly ray_cast_brute_force's answer
+// (same t bits, same segment), with typically two or three segment tests and no traversal.
+//
+// Why it is exact: the candidates are every segment meeting a convex superset of the rays'
+// reach (the cell ⊕ the sector's triangle of radius range_m / cos(half sector)), widened by a
+// margin far above the rounding of ray_segment_t; each bound is the distance from the cell to
+// the part of the segment inside that region, minus the margin, so no ray of the family can
+// hit the segment nearer than the bound.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "psfc/eval/geometry.hpp"
+#include "psfc/eval/raycast_grid.hpp"
+
+namespace psfc::eval {
+
+/// Layout of the sector table.
+struct SectorTableOptions {
+  bool enabled = true;       ///< false: no table, every cast goes through the grid's DDA
+  double range_m = 5.0;      ///< longest ray the table answers [m]; the sonar's sonar_max_m (SPEC §2)
+  double cell_size_m = 0.25; ///< side of an origin cell [m]
+  int sector_count = 48;     ///< direction sectors over the full turn (48: 7.5°, the beam's ray spacing)
+  int list_length = 6;       ///< candidates kept per (cell, sector), at least 2; more fall back to the DDA
+};
+
+class SectorTable {
+ public:
+  SectorTable() = default;
+  /// Builds the table over the grid's bounds for the same segments the grid was built from.
+  /// Throws std::invalid_argument for a non-positive range, cell size, sector or list count.
+  SectorTable(std::span<const Segment> segments, const RaycastGrid& grid, SectorTableOptions options = {});
+
+  [[nodiscard]] bool empty() const noexcept { return lists_.empty(); }
+  [[nodiscard]] const SectorTableOptions& options() const noexcept { return options_; }
+
+  /// Sector holding direction angle_rad (any real angle) [rad].
+  [[nodiscard]] int sector_of(double angle_rad) const noexcept {
+    const double count = static_cast<double>(options_.sector_count);
+    double s = angle_rad * sectors_per_rad_;
+    // The sweep's angles lie within a turn of 0, so one add or subtract wraps them; anything
+    // else goes through floor. No integer division: it would cost more than a ray test.
+    if (s < 0.0) s += count;
+    if (s >= count) s -= count;
+    if (!(s >= 0.0 && s < count)) {
+      s -= count * std::floor(s / count);
+      if (!(s >= 0.0 && s < count)) s = 0.0;
+    }
+    const int sector = static_cast<int>(s);
+    return sector < options_.sector_count ? sector : options_.sector_count - 1;
+  }
+
+  /// Nearest hit of origin + t·dir, 0 ≤ t ≤ max_range_m; angle_rad is dir's angle (to within
+  /// 1e-9 rad; the sweep knows it without atan2). Equal to ray_cast_brute_force bit for bit.
+  /// Falls back to grid.cast for a range beyond range_m, an origin outside the table, or a
+  /// truncated list.
+  [[nodiscard]] RayHit cast(const RaycastGrid& grid, Vec2 origin, Vec2 dir, double angle_rad,
+                            double max_range_m) const noexcept;
+
+  /// Nearest hit over several rays from one origin (a sonar beam): min over the rays of their
+  /// t, kNoHit when none hits within max_range_m. Equal to the min of the rays' brute-force
+  /// hits bit for bit; cheaper than separate casts because a ray stops as soon as its next
+  /// bound exceeds the best hit of the whole beam so far.
+  [[nodiscard]] double cast_beam(const RaycastGrid& grid, Vec2 origin, std::span<const Vec2> dirs,
+                                 std::span<const double> angles_rad, double max_range_m) const noexcept;
+
+  /// Fraction of (cell, sector) lists that were truncated (diagnostic).
+  [[nodiscard]] double truncated_fraction() const noexcept { return truncated_fraction_; }
+
+ private:
+  struct Candidate {
+    float bound_m;          // lower bound on the hit distance for any ray of the family [m]
+    std::uint32_t segment;  // index; end_ (list complete) or end_ + 1 (truncated: bound_m is the next bound)
+  };
+
+  SectorTableOptions options_;
+  double x0_m_ = 0.0, y0_m_ = 0.0;  // lower-left corner of origin cell (0, 0) [m]
+  double inv_cell_size_ = 1.0;      // 1 / cell side [1/m]
+  double sectors_per_rad_ = 1.0;    // sector_count / 2π
+  int columns_ = 0, rows_ = 0;
+  std::size_t stride_ = 0;          // candidates per list: list_length + 1
+  double truncated_fraction_ = 0.0;
+  std::uint32_t end_ = 0;           // number of real segments; end_ and end_ + 1 are never-hit sentinels
+  std::vector<Segment> segments_;   // the segments by index, then the two sentinels (NaN: no ray hits them)
+  std::vector<Candidate> lists_;    // (row·columns + column)·sector_count + sector, each stride_ long
+};
+
+}  // namespace psfc::eval
