@@ -230,4 +230,13 @@ void BM_SweepCellSize(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepCellSize)->ArgsProduct({{50, 400}, {25, 35, 50, 70, 100, 150}});
 
+// Building a field's geometry (grid + sector table), done once per field per run.
+void BM_BuildField(benchmark::State& state) {
+  for (auto _ : state) {
+    const FieldGeometry field = make_field(static_cast<int>(state.range(0)), Layout::office);
+    benchmark::DoNotOptimize(field.sonar_table.truncated_fraction());
+  }
+}
+BENCHMARK(BM_BuildField)->Arg(50)->Arg(400)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -1,5 +1,6 @@
 // psfc::eval: the simulator of the PSFC toolkit (SPEC §2): a MagellanPro disc robot with
-// unicycle kinematics, a 16-sonar ring ray cast through a uniform grid, and collisions.
+// unicycle kinematics, a 16-sonar ring ray cast exactly (sector table + uniform grid, equal to
+// brute force to the last bit), and collisions.
 //
 //   #include <psfc/eval/eval.hpp>
 //   using namespace psfc::eval;
@@ -8,7 +9,7 @@
 //   const RobotParams robot;                       // SPEC §2 defaults
 //   const SonarRing sonars(robot);                 // the sonars the controller reads
 //   Pose pose{1.0, 1.0, 0.0};
-//   SonarReadings ranges = sonars.read(field.grid, pose);  // ranges[0] == 0.8 (wall 0.8 m ahead of the body)
+//   SonarReadings ranges = sonars.read(field, pose);   // ranges[0] == 0.8 (wall 0.8 m ahead of the body)
 //   Pose next = integrate_step(pose, {0.3, 0.5}, robot);     // one dt along the arc
 //   if (disc_overlaps_any(field.grid, {next.x_m, next.y_m}, robot.radius_m)) next = pose;  // revert
 //
