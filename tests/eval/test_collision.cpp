@@ -10,7 +10,7 @@
 
 using namespace psfc::eval;
 
-TEST_CASE("collision: a disc near a wall, touching, overlapping or clear", "[collision]") {
+TEST_CASE("collision: a disc near a wall - touching - overlapping or clear", "[collision]") {
   const std::vector<Segment> walls = {{{3.0, 5.0}, {4.0, 5.0}}};
   const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
   CHECK_FALSE(disc_overlaps_any(field.grid, {3.5, 5.21}, 0.2));
@@ -46,7 +46,7 @@ TEST_CASE("collision: a corner between two walls", "[collision]") {
   CHECK(disc_overlaps_any(field.grid, {4.9, 4.9}, 0.2));          // outside, 0.141 from the vertex
 }
 
-TEST_CASE("collision: the grid query equals the brute force on 100,000 random discs", "[collision]") {
+TEST_CASE("collision: the grid query equals the brute force on 100k random discs", "[collision]") {
   test::Rng rng(31);
   for (const int count : {46, 396}) {
     auto walls = test::office_walls(rng, count / 2);

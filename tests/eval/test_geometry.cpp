@@ -17,7 +17,7 @@ TEST_CASE("ray/segment: a perpendicular hit gives the distance along the ray", "
   CHECK(ray_segment_t({1.0, -1.0}, {h, h}, wall) == Approx(2.0 * std::sqrt(2.0)).epsilon(1e-15));
 }
 
-TEST_CASE("ray/segment: misses behind, beside and pointing away", "[geometry]") {
+TEST_CASE("ray/segment: misses behind - beside and pointing away", "[geometry]") {
   const Segment wall{{3.0, -1.0}, {3.0, 1.0}};
   CHECK(ray_segment_t({4.0, 0.0}, {1.0, 0.0}, wall) == kNoHit);   // wall behind the origin
   CHECK(ray_segment_t({1.0, 0.0}, {-1.0, 0.0}, wall) == kNoHit);  // pointing away
@@ -34,7 +34,7 @@ TEST_CASE("ray/segment: endpoints are part of the segment", "[geometry]") {
   CHECK(ray_segment_t({3.0, 0.25}, {-1.0, 0.0}, wall) == 0.0);
 }
 
-TEST_CASE("ray/segment: parallel misses, collinear hits the nearest point ahead", "[geometry]") {
+TEST_CASE("ray/segment: parallel misses - collinear hits the nearest point ahead", "[geometry]") {
   const Segment wall{{2.0, 0.0}, {5.0, 0.0}};
   CHECK(ray_segment_t({0.0, 1.0}, {1.0, 0.0}, wall) == kNoHit);  // parallel, 1 m off
   CHECK(ray_segment_t({0.0, 0.0}, {1.0, 0.0}, wall) == 2.0);     // collinear, ahead
@@ -46,7 +46,7 @@ TEST_CASE("ray/segment: parallel misses, collinear hits the nearest point ahead"
   CHECK(ray_segment_t({1.0, 0.5}, {1.0, 0.0}, point) == kNoHit);
 }
 
-TEST_CASE("brute force takes the nearest hit within range, ties to the lowest index", "[geometry]") {
+TEST_CASE("brute force takes the nearest hit within range - ties to the lowest index", "[geometry]") {
   const std::vector<Segment> walls = {{{5.0, -1.0}, {5.0, 1.0}}, {{3.0, -1.0}, {3.0, 1.0}},
                                       {{3.0, 0.0}, {4.0, 1.0}}};  // 2 touches 1 at (3, 0)
   const RayHit hit = ray_cast_brute_force(walls, {0.0, 0.0}, {1.0, 0.0}, 10.0);
@@ -55,7 +55,7 @@ TEST_CASE("brute force takes the nearest hit within range, ties to the lowest in
   CHECK(ray_cast_brute_force(walls, {0.0, 0.0}, {1.0, 0.0}, 2.0).segment == -1);
 }
 
-TEST_CASE("point/segment distance: interior, beyond the ends, degenerate", "[geometry]") {
+TEST_CASE("point/segment distance: interior - beyond the ends - degenerate", "[geometry]") {
   const Segment wall{{0.0, 0.0}, {4.0, 0.0}};
   CHECK(point_segment_distance({2.0, 3.0}, wall) == 3.0);
   CHECK(point_segment_distance({-3.0, 4.0}, wall) == 5.0);  // nearest point a
@@ -66,7 +66,7 @@ TEST_CASE("point/segment distance: interior, beyond the ends, degenerate", "[geo
   CHECK(point_segment_distance({3.0, 4.0}, {{1.0, 1.0}, {1.0, 1.0}}) == Approx(std::sqrt(13.0)));
 }
 
-TEST_CASE("polygon edges close the loop; fewer than 3 vertices is an error", "[geometry]") {
+TEST_CASE("polygon edges close the loop - fewer than 3 vertices is an error", "[geometry]") {
   const std::vector<Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Segment> edges = polygon_segments(square);
   REQUIRE(edges.size() == 4);

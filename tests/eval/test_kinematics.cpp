@@ -54,7 +54,7 @@ TEST_CASE("arc: the robot stays on the circle of radius v/ω about the closed-fo
   CHECK(cw.y_m == Approx(-r + r * std::cos(dtheta)).margin(1e-15));
 }
 
-TEST_CASE("turn on the spot: position unchanged, heading wraps", "[kinematics]") {
+TEST_CASE("turn on the spot: position unchanged - heading wraps", "[kinematics]") {
   const Pose start{2.0, 2.0, 3.0};
   const Pose end = drive(start, {0.0, 1.0}, 5);  // +0.5 rad: past π
   CHECK(end.x_m == 2.0);
@@ -86,7 +86,7 @@ TEST_CASE("commands are clamped to the SPEC §2 limits", "[kinematics]") {
   CHECK(integrate_step({0.0, 0.0, 0.0}, {0.5, 0.0}, slow).x_m == Approx(0.01).epsilon(1e-15));
 }
 
-TEST_CASE("wrap_angle maps onto (−π, π]", "[kinematics]") {
+TEST_CASE("wrap_angle maps onto minus pi (excluded) to pi (included)", "[kinematics]") {
   CHECK(wrap_angle(0.0) == 0.0);
   CHECK(wrap_angle(pi) == pi);
   CHECK(wrap_angle(-pi) == pi);

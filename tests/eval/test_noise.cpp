@@ -8,7 +8,7 @@
 
 using namespace psfc::eval;
 
-TEST_CASE("noise: same key, same bits; any field of the key changes the value", "[noise]") {
+TEST_CASE("noise: same key - same bits - any field of the key changes the value", "[noise]") {
   const NoiseKey key{42, 3, 17, 1000, 5, 2};
   const double value = standard_normal(key);
   CHECK(standard_normal(key) == value);
@@ -33,7 +33,7 @@ TEST_CASE("noise: same key, same bits; any field of the key changes the value", 
   CHECK(standard_normal({0, 0, 0, 0, 1, 0}) != standard_normal({0, 0, 0, 0, 0, 1}));
 }
 
-TEST_CASE("noise: standard normal statistics over 200,000 keys", "[noise]") {
+TEST_CASE("noise: standard normal statistics over 200k keys", "[noise]") {
   const int n = 200000;
   double sum = 0.0, sum_sq = 0.0;
   int within_one = 0, within_two = 0;
@@ -56,7 +56,7 @@ TEST_CASE("noise: standard normal statistics over 200,000 keys", "[noise]") {
   CHECK(within_two / double(n) == Approx(0.954500).margin(0.003));
 }
 
-TEST_CASE("noise: uniform bits map into [0, 1)", "[noise]") {
+TEST_CASE("noise: uniform bits map into the unit interval", "[noise]") {
   CHECK(unit_uniform(0) == 0.0);
   CHECK(unit_uniform(~0ull) < 1.0);
   CHECK(unit_uniform(~0ull) > 0.9999999);

@@ -132,7 +132,7 @@ std::vector<NamedField> test_fields() {
 
 }  // namespace
 
-TEST_CASE("grid cast equals brute force bit for bit on 120,000 rays (automatic cells)", "[grid]") {
+TEST_CASE("grid cast equals brute force bit for bit on 120k rays (automatic cells)", "[grid]") {
   Rng rng(7);
   for (const NamedField& f : test_fields()) {
     const FieldGeometry field = make_field_geometry(10.0, 10.0, f.walls);
@@ -147,7 +147,7 @@ TEST_CASE("grid cast equals brute force bit for bit on 120,000 rays (automatic c
   }
 }
 
-TEST_CASE("grid cast equals brute force for other cell sizes, 0.25 m lattice aligned or not", "[grid]") {
+TEST_CASE("grid cast equals brute force for other cell sizes - 0.25 m lattice aligned or not", "[grid]") {
   Rng rng(11);
   for (const double cell_m : {0.25, 0.5, 0.37, 1.0, 3.3}) {
     for (const NamedField& f : test_fields()) {
@@ -161,7 +161,7 @@ TEST_CASE("grid cast equals brute force for other cell sizes, 0.25 m lattice ali
   }
 }
 
-TEST_CASE("grid bounds enclose every segment, border walls included", "[grid]") {
+TEST_CASE("grid bounds enclose every segment - border walls included", "[grid]") {
   const std::vector<Segment> walls = {{{0.0, 2.0}, {0.0, 3.0}}, {{10.0, 10.0}, {7.0, 10.0}}};
   const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
   const RaycastGrid& g = field.grid;
@@ -204,7 +204,7 @@ TEST_CASE("supercover: a segment through a cell corner is in all four cells and 
   CHECK(from_left.t_m == Approx(std::sqrt(0.5)).epsilon(1e-14));
 }
 
-TEST_CASE("tiny segments are found, inside a cell and straddling a boundary", "[grid]") {
+TEST_CASE("tiny segments are found - inside a cell and straddling a boundary", "[grid]") {
   // The grid's column boundaries depend only on the outer walls, so find one first.
   const double boundary_x = make_field_geometry(10.0, 10.0, {}, {}, GridOptions{0.5}).grid.origin().x_m + 10 * 0.5;
   const std::vector<Segment> walls = {{{4.2, 4.2}, {4.2 + 1e-7, 4.2}},  // inside a cell
@@ -224,7 +224,7 @@ TEST_CASE("tiny segments are found, inside a cell and straddling a boundary", "[
   }
 }
 
-TEST_CASE("max range: hits beyond it are misses, a hit exactly at it counts", "[grid]") {
+TEST_CASE("max range: hits beyond it are misses - a hit exactly at it counts", "[grid]") {
   const std::vector<Segment> walls = {{{5.0, 0.0}, {5.0, 10.0}}};
   const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
   CHECK(field.grid.cast({2.0, 5.0}, {1.0, 0.0}, 3.0).t_m == 3.0);

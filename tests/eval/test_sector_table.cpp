@@ -38,7 +38,7 @@ Vec2 normalized(Vec2 v) {
 
 }  // namespace
 
-TEST_CASE("sector table cast equals brute force bit for bit on 100,000 rays", "[sector_table]") {
+TEST_CASE("sector table cast equals brute force bit for bit on 100k rays", "[sector_table]") {
   Rng rng(2024);
   int rays = 0, hits = 0, mismatches = 0;
   std::string first;
@@ -118,7 +118,7 @@ TEST_CASE("sonar sweep through the table equals the DDA sweep and the brute forc
   }
 }
 
-TEST_CASE("sector table: beyond its range, outside its cells, or disabled, it defers to the grid", "[sector_table]") {
+TEST_CASE("sector table: beyond its range - outside its cells - or disabled - it defers to the grid", "[sector_table]") {
   const std::vector<Segment> walls = {{{8.0, 0.0}, {8.0, 10.0}}};
   const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
   // 7 m away: beyond the table's 5 m range, answered by the DDA.

@@ -45,7 +45,7 @@ TEST_CASE("sonar: a wall at an angle reads the nearest of the three rays (closed
   CHECK(r[14] == Approx(expected(-25.0 * deg, -17.5 * deg)).epsilon(1e-13));
 }
 
-TEST_CASE("sonar: an inside corner is read by the side rays, a convex corner by its tip", "[sonar]") {
+TEST_CASE("sonar: an inside corner is read by the side rays - a convex corner by its tip", "[sonar]") {
   SECTION("inside corner at (6, 6), robot at (5, 5) facing it") {
     const std::vector<Segment> walls = {{{6.0, 0.0}, {6.0, 6.0}}, {{0.0, 6.0}, {6.0, 6.0}}};
     const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
@@ -63,7 +63,7 @@ TEST_CASE("sonar: an inside corner is read by the side rays, a convex corner by 
   }
 }
 
-TEST_CASE("sonar: nothing in range reads 5.0, a wall closer than 0.10 reads 0.10", "[sonar]") {
+TEST_CASE("sonar: nothing in range reads 5.0 - a wall closer than 0.10 reads 0.10", "[sonar]") {
   const FieldGeometry big = make_field_geometry(20.0, 20.0, {});
   const SonarReadings far = SonarRing{}.read(big.grid, {10.0, 10.0, 0.3});
   for (int k = 0; k < kSonarCount; ++k) CHECK(far[static_cast<std::size_t>(k)] == 5.0);
@@ -79,7 +79,7 @@ TEST_CASE("sonar: nothing in range reads 5.0, a wall closer than 0.10 reads 0.10
   CHECK(near[15] == 0.10);  // the −22.5° sonar's rays reach the wall within 0.10 too
 }
 
-TEST_CASE("sonar: the mask skips sonars, which read sonar_max_m", "[sonar]") {
+TEST_CASE("sonar: the mask skips sonars - which read sonar_max_m", "[sonar]") {
   const FieldGeometry field = make_field_geometry(3.0, 3.0, {});
   const Pose pose{1.5, 1.5, 0.0};
   const SonarReadings controller = SonarRing{}.read(field.grid, pose);
@@ -133,7 +133,7 @@ TEST_CASE("sonar: the ray geometry is the SPEC §2 ring", "[sonar]") {
   }
 }
 
-TEST_CASE("sonar noise: zero std is exact, otherwise keyed, reproducible and unbiased", "[sonar][noise]") {
+TEST_CASE("sonar noise: zero std is exact - otherwise keyed - reproducible and unbiased", "[sonar][noise]") {
   const std::vector<Segment> walls = {{{6.5, 0.0}, {6.5, 10.0}}};
   const FieldGeometry field = make_field_geometry(10.0, 10.0, walls);
   const SonarRing ring;
