@@ -16,6 +16,7 @@
 // hit the segment nearer than the bound.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -95,5 +96,49 @@ class SectorTable {
   std::vector<Segment> segments_;   // the segments by index, then the two sentinels (NaN: no ray hits them)
   std::vector<Candidate> lists_;    // (row·columns + column)·sector_count + sector, each stride_ long
 };
+
+// Inline: the sweep calls it once per sonar, and the call would cost as much as a ray test.
+inline double SectorTable::cast_beam(const RaycastGrid& grid, Vec2 origin, std::span<const Vec2> dirs,
+                              std::span<const double> angles_rad, double max_range_m) const noexcept {
+  double best = kNoHit;
+  const double sx = (origin.x_m - x0_m_) * inv_cell_size_;
+  const double sy = (origin.y_m - y0_m_) * inv_cell_size_;
+  if (lists_.empty() || !(max_range_m <= options_.range_m) ||
+      !(sx >= 0.0 && sx < columns_ && sy >= 0.0 && sy < rows_)) {
+    for (const Vec2 dir : dirs) best = std::min(best, grid.cast(origin, dir, max_range_m).t_m);
+    return best;
+  }
+  const std::size_t cell = static_cast<std::size_t>(static_cast<int>(sy)) * static_cast<std::size_t>(columns_) +
+                           static_cast<std::size_t>(static_cast<int>(sx));
+  const Candidate* const cell_lists = lists_.data() + cell * static_cast<std::size_t>(options_.sector_count) * stride_;
+  // Phase 1: every ray's first candidate, unconditionally (a sentinel never hits). These tests
+  // are independent of each other, so they overlap in the pipeline instead of forming one
+  // chain through `best`; most rays are settled by them.
+  constexpr std::size_t kMaxRays = 8;
+  const std::size_t ray_count = std::min(dirs.size(), kMaxRays);
+  const Candidate* lists[kMaxRays];
+  for (std::size_t r = 0; r < ray_count; ++r) {
+    lists[r] = cell_lists + static_cast<std::size_t>(sector_of(angles_rad[r])) * stride_;
+    const double t = ray_segment_t(origin.x_m, origin.y_m, dirs[r].x_m, dirs[r].y_m, segments_[lists[r]->segment]);
+    best = (t <= max_range_m && t < best) ? t : best;
+  }
+  // Phase 2: the rest of each list, while its bounds do not exceed the beam's best.
+  for (std::size_t r = 0; r < ray_count; ++r) {
+    const Vec2 dir = dirs[r];
+    const Candidate* c = lists[r] + 1;
+    for (std::size_t k = 1; k < stride_; ++k, ++c) {
+      // A hit of this ray at or beyond `best` cannot lower the beam's minimum.
+      if (static_cast<double>(c->bound_m) > best) break;
+      if (c->segment >= end_) {
+        if (c->segment != end_) best = std::min(best, grid.cast(origin, dir, max_range_m).t_m);
+        break;
+      }
+      const double t = ray_segment_t(origin.x_m, origin.y_m, dir.x_m, dir.y_m, segments_[c->segment]);
+      best = (t <= max_range_m && t < best) ? t : best;
+    }
+  }
+  for (std::size_t r = ray_count; r < dirs.size(); ++r) best = std::min(best, grid.cast(origin, dirs[r], max_range_m).t_m);
+  return best;
+}
 
 }  // namespace psfc::eval
