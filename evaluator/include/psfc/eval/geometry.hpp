@@ -32,11 +32,12 @@ inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
 ///
 /// Method: the signed sides of the endpoints, σ_a = cross(dir, a − o) and σ_b = cross(dir, b − o),
 /// and their projections t_a = dot(a − o, dir), t_b = dot(b − o, dir). The ray's line meets the
-/// segment iff σ_a and σ_b do not have the same strict sign; the crossing is at the fraction
-/// f = σ_a / (σ_a − σ_b) ∈ [0, 1] of the segment, so t = t_a + f·(t_b − t_a). Unlike
-/// cross(w, e) / cross(dir, e), this never divides by a near-zero determinant: for any angle,
-/// however grazing, the point o + t·dir lies within rounding (~1e-15 m) of the segment, which
-/// is what lets the grid's supercover prove that no hit is missed.
+/// segment iff σ_a and σ_b do not have the same strict sign, and then
+/// t = (t_a·(−σ_b) + t_b·σ_a) / (σ_a − σ_b), a convex combination of t_a and t_b (weights
+/// −σ_b, σ_a ≥ 0). Unlike cross(w, e) / cross(dir, e), this never divides by a near-zero
+/// determinant: for any angle, however grazing, the point o + t·dir lies within rounding
+/// (~1e-15 m) of the segment, which is what lets the grid's supercover and the sector table
+/// prove that no hit is missed.
 ///
 /// Defined behaviour:
 /// - The segment is closed: an endpoint exactly on the ray's line (σ = 0) counts; a crossing at
@@ -62,8 +63,8 @@ inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
     return t_near > 0.0 ? t_near : 0.0;
   }
   // Computed for hits and misses alike, then selected: no branch to mispredict on the outcome.
-  const double f = side_a / (side_a - side_b);
-  const double t = t_a + f * (t_b - t_a);
+  // Numerator and denominator are independent, so the division starts as early as possible.
+  const double t = (t_a * -side_b + t_b * side_a) / (side_a - side_b);
   const bool same_side = (side_a > 0.0 && side_b > 0.0) | (side_a < 0.0 && side_b < 0.0);
   const bool miss = same_side | (t < 0.0);
   return miss ? kNoHit : t + 0.0;  // + 0.0: −0 → +0
