@@ -63,7 +63,8 @@ class SectorTable {
   }
 
   /// Nearest hit of origin + t·dir, 0 ≤ t ≤ max_range_m; angle_rad is dir's angle (to within
-  /// 1e-9 rad; the sweep knows it without atan2). Equal to ray_cast_brute_force bit for bit.
+  /// 1e-10 rad; sectors are widened by 1e-9 rad to absorb it; the sweep knows it without
+  /// atan2). Equal to ray_cast_brute_force bit for bit.
   /// Falls back to grid.cast for a range beyond range_m, an origin outside the table, or a
   /// truncated list.
   [[nodiscard]] RayHit cast(const RaycastGrid& grid, Vec2 origin, Vec2 dir, double angle_rad,
