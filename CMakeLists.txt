@@ -51,11 +51,9 @@ endif()
 
 # --- Install: libraries, public headers, tools and a CMake package for find_package(psfc) ---
 # Every library target joins the export set psfcTargets (install(TARGETS ... EXPORT psfcTargets)).
-if(TARGET psfc_pso)
-  install(EXPORT psfcTargets
-    NAMESPACE psfc::
-    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/psfc)
-endif()
+install(EXPORT psfcTargets
+  NAMESPACE psfc::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/psfc)
 include(CMakePackageConfigHelpers)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/psfcConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)

@@ -1,1 +1,10 @@
-# tests/pso: filled by its issue
+# Tests of libpso: real outcomes (convergence, integer coding, cache, determinism, stopping).
+add_executable(test-pso
+  test_convergence.cpp
+  test_integer.cpp
+  test_cache.cpp
+  test_determinism.cpp
+  test_state.cpp
+  test_stopping.cpp)
+target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
+catch_discover_tests(test-pso TEST_PREFIX "pso: ")

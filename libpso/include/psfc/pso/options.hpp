@@ -1,0 +1,103 @@
+#pragma once
+// How the swarm searches: every setting is a named field with its default (SPEC §5).
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace psfc::pso {
+
+/// Velocity update rule.
+enum class VelocityRule {
+  /// v = w·v + c1·r1·(p − x) + c2·r2·(l − x), w from the inertia schedule (Shi & Eberhart).
+  inertia,
+  /// v = χ·(v + c1·r1·(p − x) + c2·r2·(l − x)), χ = 0.7298, c1 = c2 = 2.05 (Clerc & Kennedy).
+  constriction,
+  /// SPSO-2011 (Clerc): v = w·v + x' − x, x' a random point in the hypersphere around
+  /// G = x + c·(p + l − 2x)/3 of radius |G − x|, w = 1/(2 ln 2), c = 0.5 + ln 2. Deviation: the
+  /// point is at a uniform random direction and a radius uniform in [0, |G − x|] (denser near
+  /// G), not uniform in volume, which stagnates from about 10 dimensions on. The sphere is
+  /// drawn in coordinates scaled by each dimension's range so that mixed ranges are fair.
+  spso2011,
+};
+
+/// Inertia weight schedule of the inertia rule over the iteration limit K (SPEC §5).
+enum class InertiaSchedule {
+  constant,  ///< w = inertia_start throughout
+  linear,    ///< w falls linearly from inertia_start at k = 0 to inertia_end at k = K, then stays
+  /// Sigmoid decreasing inertia weight (SDIW), the paper's "modified PSO":
+  /// w_k = (w_s − w_e)/(1 + exp(u·(k − n·K))) + w_e, u = 10^(log10 K − 2), n = sigmoid_n.
+  sigmoid,
+};
+
+/// Who informs whom: each particle follows the best personal best among its informants.
+enum class Topology {
+  global_best,      ///< every particle informs every particle
+  ring,             ///< particle i is informed by i − 1, i and i + 1 (indices wrap)
+  von_neumann,      ///< a rows × cols torus (rows = largest divisor of the size ≤ √size): the
+                    ///< four grid neighbours and itself
+  adaptive_random,  ///< SPSO-2011: each particle informs itself and `informants` random
+                    ///< particles; the links are re-drawn after an iteration that did not
+                    ///< improve the swarm's best
+};
+
+/// What happens to a coordinate that leaves its box (for integer dimensions the box is
+/// [lower − 0.5, upper + 0.5], SPEC §5).
+enum class BoundHandling {
+  absorb,   ///< clamp the coordinate to the bound and zero that velocity component
+  reflect,  ///< mirror the coordinate at the bound and reverse that velocity component
+  random,   ///< redraw the coordinate uniformly in its range and zero that velocity component
+};
+
+/// When a run ends; the first criterion met wins. Each has an "off" value, the default.
+struct Stopping {
+  std::size_t max_iterations = 0;   ///< iterations (one batch each); 0 = off
+  std::size_t max_evaluations = 0;  ///< distinct fitness evaluations; the last batch is cut to
+                                    ///< meet it exactly; 0 = off
+  double target_fitness = -std::numeric_limits<double>::infinity();  ///< stop when best ≤ this;
+                                                                     ///< −inf = off
+  std::size_t stall_iterations = 0;  ///< stop after this many iterations in a row without a
+                                     ///< strictly better best; 0 = off
+  double wall_time_s = 0.0;          ///< seconds of run time (checked after each iteration);
+                                     ///< 0 = off
+};
+
+/// All settings of a run. The defaults are the tuned continuous setting measured in
+/// results/baseline-functions.md (SPSO-2011 with adaptive random informants).
+struct Options {
+  std::size_t swarm_size = 40;                          ///< particles
+  VelocityRule velocity = VelocityRule::spso2011;       ///< velocity update rule
+  InertiaSchedule inertia = InertiaSchedule::constant;  ///< schedule (inertia rule only)
+  double inertia_start = 0.9;  ///< w at k = 0 (and the constant w), dimensionless
+  double inertia_end = 0.4;    ///< w at k = K for linear and sigmoid, dimensionless
+  double sigmoid_n = 0.25;     ///< SDIW: fraction n of K at which w is halfway, dimensionless
+  /// Cognitive (personal best) coefficient c1; unset = the rule's own: 2.0 for inertia, 2.05 for
+  /// constriction, 0.5 + ln 2 for spso2011.
+  std::optional<double> cognitive;
+  /// Social (informants' best) coefficient c2; unset = the rule's own, as for `cognitive`.
+  std::optional<double> social;
+  Topology topology = Topology::adaptive_random;  ///< informant links
+  std::size_t informants = 3;  ///< adaptive_random: particles each particle informs (K)
+  /// Velocity limit per dimension as a fraction of that dimension's range; ≤ 0 = no clamp.
+  double velocity_clamp = 0.5;
+  BoundHandling bounds = BoundHandling::absorb;  ///< what a coordinate out of its box does
+  Stopping stopping;                             ///< when the run ends
+  std::uint64_t seed = 0;                        ///< fixes the whole run (any thread count)
+  /// Positions (in problem units, one value per dimension, inside the bounds; integers for
+  /// integer dimensions) given to the first particles instead of random ones, e.g. a known rule
+  /// set, so the result is never worse than it (SPEC §5).
+  std::vector<std::vector<double>> initial_positions;
+  /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
+  /// is not evaluated again. Ignored when any dimension is continuous.
+  bool cache = true;
+};
+
+std::string_view to_string(VelocityRule rule) noexcept;
+std::string_view to_string(InertiaSchedule schedule) noexcept;
+std::string_view to_string(Topology topology) noexcept;
+std::string_view to_string(BoundHandling bounds) noexcept;
+
+}  // namespace psfc::pso

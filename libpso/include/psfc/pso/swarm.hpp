@@ -1,0 +1,116 @@
+#pragma once
+// The swarm as a steppable value: construct, step() one synchronous iteration (move, then one
+// batch evaluation), or run() to the end; save the whole state as JSON and resume it bit for bit.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "psfc/pso/options.hpp"
+#include "psfc/pso/problem.hpp"
+#include "psfc/pso/random.hpp"
+#include "psfc/pso/record.hpp"
+#include "psfc/pso/state_error.hpp"
+
+namespace psfc::pso {
+
+/// The best point found so far.
+struct Best {
+  Eigen::VectorXd position;  ///< decoded position (problem units, integers exact)
+  double fitness = 0.0;      ///< its fitness (+inf before the first evaluation)
+};
+
+class Swarm {
+ public:
+  /// Validates both (std::invalid_argument naming the bad field) and places the particles:
+  /// `initial_positions` first, the rest uniform in the box, all drawn from `options.seed`.
+  Swarm(Problem problem, Options options);
+
+  /// Rebuilds a swarm saved by state_json(); it continues bit-identically when `problem` and
+  /// `options` are the ones it was saved with. Throws StateError naming the JSON path of the
+  /// first malformed or inconsistent value.
+  static Swarm from_state(Problem problem, Options options, const nlohmann::json& state);
+
+  /// One iteration: move every particle (except in the first iteration), evaluate the batch,
+  /// update the bests and the links, append a record, and check the stopping criteria.
+  /// Throws std::logic_error when done().
+  const IterationRecord& step();
+
+  /// Steps until a stopping criterion or `observer` ends the run. Throws std::invalid_argument
+  /// if nothing could end it (no criterion and no observer, or a cached integer problem with
+  /// only an evaluation budget or target, which a converged swarm may never reach).
+  Result run(const Observer& observer = {});
+
+  bool done() const noexcept { return stop_reason_ != StopReason::running; }
+  StopReason stop_reason() const noexcept { return stop_reason_; }
+  const Best& best() const noexcept { return best_; }
+  Result result() const;
+  const std::vector<IterationRecord>& records() const noexcept { return records_; }
+  std::size_t iteration() const noexcept { return iteration_; }
+  std::size_t evaluations() const noexcept { return evaluations_; }
+  std::size_t cache_hits() const noexcept { return cache_hits_; }
+  const Problem& problem() const noexcept { return problem_; }
+  const Options& options() const noexcept { return options_; }
+
+  /// Everything needed to continue: positions, velocities, personal bests and their fitness,
+  /// the best, the informant links, the generator state, counters, the stall counter, the cache,
+  /// the record history and the inertia horizon K. Non-finite numbers are written as the
+  /// strings "inf", "-inf", "nan".
+  nlohmann::json state_json() const;
+
+ private:
+  void move_particles();
+  void evaluate_batch();
+  void update_bests();
+  void draw_adaptive_links();
+  void compute_local_bests();
+  double inertia_weight(std::size_t k) const noexcept;
+  void check_stopping();
+  double elapsed_s() const;
+
+  Problem problem_;
+  Options options_;
+  std::size_t size_ = 0;       // particles
+  std::size_t dimension_ = 0;  // columns
+  bool use_cache_ = false;
+
+  // Internal box: integer dimensions span [lower − 0.5, upper + 0.5] (SPEC §5).
+  Eigen::VectorXd lower_, upper_, range_, velocity_limit_;
+  std::vector<char> is_integer_;
+
+  Eigen::MatrixXd positions_, velocities_, personal_best_;  // size_ × dimension_ (internal)
+  Eigen::VectorXd personal_best_fitness_;
+  Eigen::MatrixXd decoded_;   // this iteration's decoded positions
+  Eigen::VectorXd fitness_;   // this iteration's fitness per particle
+  std::vector<char> evaluated_;
+  Eigen::MatrixXd batch_;        // distinct uncached rows (cache only)
+  Eigen::VectorXd batch_fitness_;
+  std::vector<std::ptrdiff_t> batch_row_;  // particle -> row of batch_, -1 cache hit, -2 cut
+  std::vector<std::int64_t> key_;
+  std::map<std::vector<std::int64_t>, double> cache_;
+  double space_size_ = 0.0;  // points of an all-integer space (inf when huge)
+
+  std::vector<std::uint8_t> links_;  // links_[j * size_ + i] != 0: j informs i
+  std::vector<std::size_t> local_best_;
+  Eigen::VectorXd centroid_, direction_;
+
+  double cognitive_ = 0.0, social_ = 0.0;
+  std::size_t inertia_horizon_ = 0;  // K of the linear and sigmoid schedules
+  double last_inertia_ = 0.0;
+
+  Random random_;
+  Best best_;
+  Eigen::VectorXd best_internal_;
+  std::size_t iteration_ = 0, evaluations_ = 0, cache_hits_ = 0, stall_ = 0;
+  std::vector<IterationRecord> records_;
+  StopReason stop_reason_ = StopReason::running;
+  double elapsed_before_s_ = 0.0;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace psfc::pso

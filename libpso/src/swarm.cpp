@@ -1,0 +1,489 @@
+#include "psfc/pso/swarm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace psfc::pso {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kConstrictionChi = 0.7298;  // Clerc & Kennedy 2002, SPEC §5
+const double kSpsoInertia = 1.0 / (2.0 * std::numbers::ln2);  // SPSO-2011, SPEC §5
+const double kSpsoAcceleration = 0.5 + std::numbers::ln2;      // SPSO-2011, SPEC §5
+
+void check_options(const Problem& problem, const Options& o) {
+  const auto bad = [](const std::string& what) {
+    throw std::invalid_argument("pso::Options: " + what);
+  };
+  if (o.swarm_size < 1) bad("swarm_size must be at least 1");
+  if (o.topology == Topology::adaptive_random && o.informants < 1)
+    bad("informants must be at least 1 for the adaptive random topology");
+  if (!std::isfinite(o.inertia_start) || !std::isfinite(o.inertia_end) || !std::isfinite(o.sigmoid_n))
+    bad("inertia_start, inertia_end and sigmoid_n must be finite");
+  if ((o.cognitive && !std::isfinite(*o.cognitive)) || (o.social && !std::isfinite(*o.social)))
+    bad("cognitive and social must be finite");
+  if (std::isnan(o.velocity_clamp)) bad("velocity_clamp must be a number");
+  if (std::isnan(o.stopping.target_fitness)) bad("stopping.target_fitness must not be NaN");
+  if (!(o.stopping.wall_time_s >= 0.0)) bad("stopping.wall_time_s must be >= 0");
+  if (o.initial_positions.size() > o.swarm_size)
+    bad("more initial_positions (" + std::to_string(o.initial_positions.size()) +
+        ") than swarm_size (" + std::to_string(o.swarm_size) + ")");
+  for (std::size_t i = 0; i < o.initial_positions.size(); ++i) {
+    const auto& x = o.initial_positions[i];
+    const std::string where = "initial_positions[" + std::to_string(i) + "]";
+    if (x.size() != problem.dimension())
+      bad(where + " has " + std::to_string(x.size()) + " values, expected " +
+          std::to_string(problem.dimension()));
+    for (std::size_t d = 0; d < x.size(); ++d) {
+      const auto& v = problem.variables[d];
+      if (!(x[d] >= v.lower && x[d] <= v.upper))
+        bad(where + "[" + std::to_string(d) + "] = " + std::to_string(x[d]) + " is outside [" +
+            std::to_string(v.lower) + ", " + std::to_string(v.upper) + "]");
+      if (v.kind == VariableKind::integer && std::floor(x[d]) != x[d])
+        bad(where + "[" + std::to_string(d) + "] must be an integer");
+    }
+  }
+}
+
+// Decoding of an integer coordinate (SPEC §5): basin [k − 0.5, k + 0.5) for every k, the top
+// bound upper + 0.5 itself belongs to `upper`, so every integer has a basin of width 1 and the
+// decoded value never leaves [lower, upper].
+double decode_integer(double x, double lower, double upper) noexcept {
+  return std::clamp(std::floor(x + 0.5), lower, upper);
+}
+
+}  // namespace
+
+Swarm::Swarm(Problem problem, Options options)
+    : problem_(std::move(problem)), options_(std::move(options)), random_(options_.seed) {
+  problem_.validate();
+  check_options(problem_, options_);
+  size_ = options_.swarm_size;
+  dimension_ = problem_.dimension();
+  use_cache_ = options_.cache && problem_.all_integer();
+
+  lower_.resize(dimension_);
+  upper_.resize(dimension_);
+  is_integer_.resize(dimension_);
+  space_size_ = use_cache_ ? 1.0 : kInf;
+  for (std::size_t d = 0; d < dimension_; ++d) {
+    const auto& v = problem_.variables[d];
+    const bool integer = v.kind == VariableKind::integer;
+    is_integer_[d] = integer;
+    lower_(d) = integer ? v.lower - 0.5 : v.lower;
+    upper_(d) = integer ? v.upper + 0.5 : v.upper;
+    if (use_cache_) space_size_ *= v.upper - v.lower + 1.0;
+  }
+  range_ = upper_ - lower_;
+  velocity_limit_ = options_.velocity_clamp > 0.0 ? Eigen::VectorXd(options_.velocity_clamp * range_)
+                                                  : Eigen::VectorXd::Constant(dimension_, kInf);
+
+  switch (options_.velocity) {
+    case VelocityRule::inertia:
+      cognitive_ = options_.cognitive.value_or(2.0);
+      social_ = options_.social.value_or(2.0);
+      break;
+    case VelocityRule::constriction:
+      cognitive_ = options_.cognitive.value_or(2.05);
+      social_ = options_.social.value_or(2.05);
+      break;
+    case VelocityRule::spso2011:
+      cognitive_ = options_.cognitive.value_or(kSpsoAcceleration);
+      social_ = options_.social.value_or(kSpsoAcceleration);
+      break;
+  }
+
+  // K of the inertia schedules: the iteration limit, else ceil(budget / swarm size).
+  const auto& stop = options_.stopping;
+  if (stop.max_iterations > 0)
+    inertia_horizon_ = stop.max_iterations;
+  else if (stop.max_evaluations > 0)
+    inertia_horizon_ = (stop.max_evaluations + size_ - 1) / size_;
+  if (options_.velocity == VelocityRule::inertia && options_.inertia != InertiaSchedule::constant &&
+      inertia_horizon_ == 0)
+    throw std::invalid_argument(
+        "pso::Options: the linear and sigmoid inertia schedules need stopping.max_iterations or "
+        "stopping.max_evaluations (they define the horizon K)");
+
+  positions_.resize(size_, dimension_);
+  velocities_.resize(size_, dimension_);
+  personal_best_.resize(size_, dimension_);
+  personal_best_fitness_ = Eigen::VectorXd::Constant(size_, kInf);
+  decoded_.resize(size_, dimension_);
+  fitness_ = Eigen::VectorXd::Zero(size_);
+  evaluated_.assign(size_, 0);
+  batch_.resize(size_, dimension_);
+  batch_fitness_.resize(size_);
+  batch_row_.assign(size_, 0);
+  key_.assign(dimension_, 0);
+  links_.assign(size_ * size_, 0);
+  local_best_.assign(size_, 0);
+  centroid_.resize(dimension_);
+  direction_.resize(dimension_);
+  best_.position = Eigen::VectorXd::Zero(dimension_);
+  best_.fitness = kInf;
+  best_internal_ = Eigen::VectorXd::Zero(dimension_);
+  if (stop.max_iterations > 0) records_.reserve(stop.max_iterations);
+
+  // Initial positions: injected ones first, then uniform in the box; then the velocities (a
+  // fixed drawing order keeps the seed meaningful).
+  for (std::size_t i = 0; i < size_; ++i)
+    for (std::size_t d = 0; d < dimension_; ++d)
+      positions_(i, d) = i < options_.initial_positions.size()
+                             ? options_.initial_positions[i][d]
+                             : random_.uniform(lower_(d), upper_(d));
+  for (std::size_t i = 0; i < size_; ++i)
+    for (std::size_t d = 0; d < dimension_; ++d) {
+      const double x = positions_(i, d);
+      // SPSO-2011 draws v in [lower − x, upper − x]; the classic rules half of a random
+      // difference, so that the first move stays inside the box.
+      const double v = options_.velocity == VelocityRule::spso2011
+                           ? random_.uniform(lower_(d) - x, upper_(d) - x)
+                           : 0.5 * (random_.uniform(lower_(d), upper_(d)) - x);
+      velocities_(i, d) = std::clamp(v, -velocity_limit_(d), velocity_limit_(d));
+    }
+  personal_best_ = positions_;
+
+  // Informant links (links_[j * n + i]: j informs i); every particle informs itself.
+  const std::size_t n = size_;
+  const auto link = [&](std::size_t from, std::size_t to) { links_[from * n + to] = 1; };
+  switch (options_.topology) {
+    case Topology::global_best:
+      std::fill(links_.begin(), links_.end(), std::uint8_t{1});
+      break;
+    case Topology::ring:
+      for (std::size_t i = 0; i < n; ++i) {
+        link(i, i);
+        link((i + n - 1) % n, i);
+        link((i + 1) % n, i);
+      }
+      break;
+    case Topology::von_neumann: {
+      std::size_t rows = 1;
+      for (std::size_t r = 1; r * r <= n; ++r)
+        if (n % r == 0) rows = r;
+      const std::size_t cols = n / rows;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t r = i / cols, c = i % cols;
+        link(i, i);
+        link(((r + rows - 1) % rows) * cols + c, i);
+        link(((r + 1) % rows) * cols + c, i);
+        link(r * cols + (c + cols - 1) % cols, i);
+        link(r * cols + (c + 1) % cols, i);
+      }
+      break;
+    }
+    case Topology::adaptive_random:
+      draw_adaptive_links();
+      break;
+  }
+  started_ = std::chrono::steady_clock::now();
+}
+
+void Swarm::draw_adaptive_links() {
+  // SPSO-2011: each particle informs itself and `informants` particles drawn with replacement.
+  std::fill(links_.begin(), links_.end(), std::uint8_t{0});
+  for (std::size_t j = 0; j < size_; ++j) {
+    links_[j * size_ + j] = 1;
+    for (std::size_t k = 0; k < options_.informants; ++k) links_[j * size_ + random_.below(size_)] = 1;
+  }
+}
+
+double Swarm::elapsed_s() const {
+  return elapsed_before_s_ +
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+double Swarm::inertia_weight(std::size_t k) const noexcept {
+  const double ws = options_.inertia_start, we = options_.inertia_end;
+  const double big_k = static_cast<double>(inertia_horizon_);
+  switch (options_.inertia) {
+    case InertiaSchedule::constant:
+      return ws;
+    case InertiaSchedule::linear:
+      return ws - (ws - we) * std::min(1.0, static_cast<double>(k) / big_k);
+    case InertiaSchedule::sigmoid: {
+      // SDIW (SPEC §5): u = 10^(log10 K − 2); exp overflowing to inf gives w = we, not NaN.
+      const double u = std::pow(10.0, std::log10(big_k) - 2.0);
+      return (ws - we) / (1.0 + std::exp(u * (static_cast<double>(k) - options_.sigmoid_n * big_k))) + we;
+    }
+  }
+  return ws;
+}
+
+void Swarm::compute_local_bests() {
+  const std::size_t n = size_;
+  if (options_.topology == Topology::global_best) {
+    std::size_t g = 0;
+    for (std::size_t j = 1; j < n; ++j)
+      if (personal_best_fitness_(j) < personal_best_fitness_(g)) g = j;
+    std::fill(local_best_.begin(), local_best_.end(), g);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t b = i;  // every particle informs itself
+    for (std::size_t j = 0; j < n; ++j)
+      if (links_[j * n + i] && personal_best_fitness_(j) < personal_best_fitness_(b)) b = j;
+    local_best_[i] = b;
+  }
+}
+
+void Swarm::move_particles() {
+  compute_local_bests();
+  const std::size_t k = iteration_ - 2;  // moves done before this one (the first move is k = 0)
+  double w = 0.0;
+  switch (options_.velocity) {
+    case VelocityRule::inertia: w = inertia_weight(k); break;
+    case VelocityRule::constriction: w = kConstrictionChi; break;
+    case VelocityRule::spso2011: w = kSpsoInertia; break;
+  }
+  last_inertia_ = w;
+  const double c1 = cognitive_, c2 = social_;
+
+  for (std::size_t i = 0; i < size_; ++i) {
+    const std::size_t l = local_best_[i];
+    switch (options_.velocity) {
+      case VelocityRule::inertia:
+        for (std::size_t d = 0; d < dimension_; ++d) {
+          const double x = positions_(i, d);
+          const double r1 = random_.uniform(), r2 = random_.uniform();
+          velocities_(i, d) = w * velocities_(i, d) + c1 * r1 * (personal_best_(i, d) - x) +
+                              c2 * r2 * (personal_best_(l, d) - x);
+        }
+        break;
+      case VelocityRule::constriction:
+        for (std::size_t d = 0; d < dimension_; ++d) {
+          const double x = positions_(i, d);
+          const double r1 = random_.uniform(), r2 = random_.uniform();
+          velocities_(i, d) = w * (velocities_(i, d) + c1 * r1 * (personal_best_(i, d) - x) +
+                                   c2 * r2 * (personal_best_(l, d) - x));
+        }
+        break;
+      case VelocityRule::spso2011: {
+        // Centre G and radius |G − x| in range-scaled coordinates.
+        double radius_sq = 0.0, dir_sq = 0.0;
+        for (std::size_t d = 0; d < dimension_; ++d) {
+          const double x = positions_(i, d);
+          const double p = personal_best_(i, d);
+          const double offset = l == i ? c1 * (p - x) / 2.0
+                                       : (c1 * (p - x) + c2 * (personal_best_(l, d) - x)) / 3.0;
+          centroid_(d) = offset;  // G − x, reused as scratch
+          const double scaled = offset / range_(d);
+          radius_sq += scaled * scaled;
+          const double g = random_.normal();
+          direction_(d) = g;
+          dir_sq += g * g;
+        }
+        // Radius uniform in [0, |G − x|], not uniform in volume (U^(1/D)): volume-uniform points
+        // lie near the surface in 10-D and more, and the swarm then stagnates (measured on the
+        // 10-D sphere: 58 after 20,000 evaluations instead of 1e-16).
+        const double radius = std::sqrt(radius_sq) * random_.uniform();
+        const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
+        for (std::size_t d = 0; d < dimension_; ++d)
+          velocities_(i, d) = w * velocities_(i, d) + centroid_(d) + scale * direction_(d) * range_(d);
+        break;
+      }
+    }
+    for (std::size_t d = 0; d < dimension_; ++d) {
+      double v = std::clamp(velocities_(i, d), -velocity_limit_(d), velocity_limit_(d));
+      double x = positions_(i, d) + v;
+      const double lo = lower_(d), hi = upper_(d);
+      if (x < lo || x > hi) {
+        switch (options_.bounds) {
+          case BoundHandling::absorb:
+            x = std::clamp(x, lo, hi);
+            v = 0.0;
+            break;
+          case BoundHandling::reflect:
+            x = x < lo ? lo + (lo - x) : hi - (x - hi);
+            x = std::clamp(x, lo, hi);  // a step longer than the range cannot reflect back in
+            v = -v;
+            break;
+          case BoundHandling::random:
+            x = random_.uniform(lo, hi);
+            v = 0.0;
+            break;
+        }
+      }
+      velocities_(i, d) = v;
+      positions_(i, d) = x;
+    }
+  }
+}
+
+void Swarm::evaluate_batch() {
+  for (std::size_t i = 0; i < size_; ++i)
+    for (std::size_t d = 0; d < dimension_; ++d)
+      decoded_(i, d) = is_integer_[d]
+                           ? decode_integer(positions_(i, d), problem_.variables[d].lower,
+                                            problem_.variables[d].upper)
+                           : positions_(i, d);
+  const std::size_t budget = options_.stopping.max_evaluations;
+  const auto n = static_cast<Eigen::Index>(size_);
+
+  if (!use_cache_) {
+    const std::size_t m = budget > 0 ? std::min(size_, budget - evaluations_) : size_;
+    const auto rows = static_cast<Eigen::Index>(m);
+    if (m == size_) {
+      problem_.fitness(decoded_, fitness_);
+    } else {
+      problem_.fitness(decoded_.topRows(rows), fitness_.head(rows));
+    }
+    for (std::size_t i = 0; i < size_; ++i) evaluated_[i] = i < m;
+    evaluations_ += m;
+    return;
+  }
+
+  // Cached all-integer problem: only distinct, never seen vectors reach the batch function.
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    for (std::size_t d = 0; d < dimension_; ++d) key_[d] = static_cast<std::int64_t>(decoded_(i, d));
+    if (const auto hit = cache_.find(key_); hit != cache_.end()) {
+      batch_row_[i] = -1;
+      fitness_(i) = hit->second;
+      continue;
+    }
+    std::ptrdiff_t row = -1;
+    for (std::size_t r = 0; r < m && row < 0; ++r)
+      if (batch_.row(static_cast<Eigen::Index>(r)) == decoded_.row(static_cast<Eigen::Index>(i)))
+        row = static_cast<std::ptrdiff_t>(r);
+    if (row < 0) {
+      if (budget > 0 && evaluations_ + m >= budget) {
+        batch_row_[i] = -2;  // over the budget: not evaluated in this (last) iteration
+        continue;
+      }
+      batch_.row(static_cast<Eigen::Index>(m)) = decoded_.row(static_cast<Eigen::Index>(i));
+      row = static_cast<std::ptrdiff_t>(m++);
+    }
+    batch_row_[i] = row;
+  }
+  if (m > 0) {
+    const auto rows = static_cast<Eigen::Index>(m);
+    problem_.fitness(batch_.topRows(rows), batch_fitness_.head(rows));
+    for (std::size_t r = 0; r < m; ++r) {
+      for (std::size_t d = 0; d < dimension_; ++d)
+        key_[d] = static_cast<std::int64_t>(batch_(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(d)));
+      cache_.emplace(key_, batch_fitness_(static_cast<Eigen::Index>(r)));
+    }
+  }
+  std::size_t new_rows_seen = 0;  // first particle of each batch row is an evaluation, the rest hits
+  for (std::size_t i = 0; i < size_; ++i) {
+    const std::ptrdiff_t row = batch_row_[i];
+    evaluated_[i] = row != -2;
+    if (row == -1) {
+      ++cache_hits_;
+    } else if (row >= 0) {
+      fitness_(i) = batch_fitness_(row);
+      if (static_cast<std::size_t>(row) == new_rows_seen)
+        ++new_rows_seen;  // rows are numbered in order of first appearance
+      else
+        ++cache_hits_;
+    }
+  }
+  (void)n;
+  evaluations_ += m;
+}
+
+void Swarm::update_bests() {
+  bool improved = false;
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (!evaluated_[i]) continue;
+    const auto row = static_cast<Eigen::Index>(i);
+    if (fitness_(row) < personal_best_fitness_(row)) {
+      personal_best_fitness_(row) = fitness_(row);
+      personal_best_.row(row) = positions_.row(row);
+    }
+    if (fitness_(row) < best_.fitness) {
+      best_.fitness = fitness_(row);
+      best_.position = decoded_.row(row).transpose();
+      best_internal_ = positions_.row(row).transpose();
+      improved = true;
+    }
+  }
+  stall_ = improved ? 0 : stall_ + 1;
+  if (options_.topology == Topology::adaptive_random && !improved) draw_adaptive_links();
+}
+
+const IterationRecord& Swarm::step() {
+  if (done()) throw std::logic_error("pso::Swarm::step: the run has ended (" +
+                                     std::string(to_string(stop_reason_)) + ")");
+  ++iteration_;
+  last_inertia_ = 0.0;
+  if (iteration_ > 1) move_particles();
+  evaluate_batch();
+  update_bests();
+
+  IterationRecord record;
+  record.iteration = iteration_;
+  record.evaluations = evaluations_;
+  record.cache_hits = cache_hits_;
+  record.best = best_.fitness;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < size_; ++i)
+    if (evaluated_[i]) {
+      sum += fitness_(static_cast<Eigen::Index>(i));
+      ++count;
+    }
+  record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
+  centroid_ = positions_.colwise().sum().transpose() / static_cast<double>(size_);
+  double spread = 0.0;
+  for (std::size_t i = 0; i < size_; ++i)
+    spread += (positions_.row(static_cast<Eigen::Index>(i)).transpose() - centroid_).norm();
+  record.diversity = spread / static_cast<double>(size_) / range_.norm();
+  record.inertia = last_inertia_;
+  record.elapsed_s = elapsed_s();
+  records_.push_back(record);
+  check_stopping();
+  return records_.back();
+}
+
+void Swarm::check_stopping() {
+  const auto& s = options_.stopping;
+  if (best_.fitness <= s.target_fitness)
+    stop_reason_ = StopReason::target_fitness;
+  else if (s.max_evaluations > 0 && evaluations_ >= s.max_evaluations)
+    stop_reason_ = StopReason::max_evaluations;
+  else if (use_cache_ && static_cast<double>(cache_.size()) >= space_size_)
+    stop_reason_ = StopReason::space_exhausted;
+  else if (s.max_iterations > 0 && iteration_ >= s.max_iterations)
+    stop_reason_ = StopReason::max_iterations;
+  else if (s.stall_iterations > 0 && stall_ >= s.stall_iterations)
+    stop_reason_ = StopReason::stall;
+  else if (s.wall_time_s > 0.0 && records_.back().elapsed_s >= s.wall_time_s)
+    stop_reason_ = StopReason::wall_time;
+}
+
+Result Swarm::run(const Observer& observer) {
+  const auto& s = options_.stopping;
+  const bool bounded_by_iterations = s.max_iterations > 0 || s.stall_iterations > 0 || s.wall_time_s > 0.0;
+  const bool bounded = bounded_by_iterations || (!use_cache_ && s.max_evaluations > 0);
+  if (!bounded && !observer)
+    throw std::invalid_argument(
+        use_cache_ ? "pso::Swarm::run: a cached integer problem needs max_iterations, "
+                     "stall_iterations, wall_time_s or an observer to be sure to end"
+                   : "pso::Swarm::run: no stopping criterion and no observer: the run would not end");
+  while (!done()) {
+    const IterationRecord& record = step();
+    if (observer && !observer(record) && !done()) stop_reason_ = StopReason::callback;
+  }
+  return result();
+}
+
+Result Swarm::result() const {
+  Result r;
+  r.best_position = best_.position;
+  r.best_fitness = best_.fitness;
+  r.records = records_;
+  r.stop_reason = stop_reason_;
+  r.evaluations = evaluations_;
+  r.cache_hits = cache_hits_;
+  return r;
+}
+
+}  // namespace psfc::pso
