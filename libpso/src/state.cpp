@@ -22,7 +22,8 @@ json number(double x) {
   return x > 0 ? "inf" : "-inf";
 }
 
-json matrix(const Eigen::MatrixXd& m) {
+template <class Matrix>
+json matrix(const Matrix& m) {
   json rows = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     json row = json::array();
@@ -78,7 +79,8 @@ void read_vector(const json& j, const std::string& path, Eigen::VectorXd& out) {
     out(i) = read_number(j[static_cast<std::size_t>(i)], path + "/" + std::to_string(i));
 }
 
-void read_matrix(const json& j, const std::string& path, Eigen::MatrixXd& out) {
+template <class Matrix>
+void read_matrix(const json& j, const std::string& path, Matrix& out) {
   read_array(j, path, static_cast<std::size_t>(out.rows()));
   for (Eigen::Index i = 0; i < out.rows(); ++i) {
     const std::string row_path = path + "/" + std::to_string(i);
@@ -119,7 +121,7 @@ nlohmann::json Swarm::state_json() const {
   s["stop_reason"] = to_string(stop_reason_);
   s["elapsed_s"] = number(elapsed_s());
   const auto& words = random_.state().words;
-  s["random"] = {{"words", {words[0], words[1], words[2], words[3]}},
+  s["random"] = {{"words", json(words)},
                  {"has_spare_normal", random_.state().has_spare_normal},
                  {"spare_normal", number(random_.state().spare_normal)}};
   s["positions"] = matrix(positions_);
@@ -177,9 +179,10 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
 
   const json& random = member(s, "", "random");
   RandomState rs;
-  const json& words = read_array(member(random, "/random", "words"), "/random/words", 4);
-  for (std::size_t k = 0; k < 4; ++k) rs.words[k] = read_count(words[k], "/random/words/" + std::to_string(k));
-  if (rs.words[0] == 0 && rs.words[1] == 0 && rs.words[2] == 0 && rs.words[3] == 0)
+  const json& words = read_array(member(random, "/random", "words"), "/random/words", rs.words.size());
+  for (std::size_t k = 0; k < rs.words.size(); ++k)
+    rs.words[k] = read_count(words[k], "/random/words/" + std::to_string(k));
+  if ((rs.words[0] | rs.words[1] | rs.words[2] | rs.words[3]) == 0)
     throw StateError("/random/words", "expected a generator state that is not all zero");
   const json& spare = member(random, "/random", "has_spare_normal");
   if (!spare.is_boolean()) throw StateError("/random/has_spare_normal", "expected true or false");
@@ -220,6 +223,7 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
 
   const json& cache = member(s, "", "cache");
   if (!cache.is_array()) throw StateError("/cache", "expected an array of {position, fitness}");
+  swarm.index_informants();
   swarm.cache_.clear();
   for (std::size_t e = 0; e < cache.size(); ++e) {
     const std::string path = "/cache/" + std::to_string(e);

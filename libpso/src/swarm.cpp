@@ -12,6 +12,7 @@ namespace psfc::pso {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNegligibleVelocity = 1e-280;
 constexpr double kConstrictionChi = 0.7298;  // Clerc & Kennedy 2002, SPEC §5
 const double kSpsoInertia = 1.0 / (2.0 * std::numbers::ln2);  // SPSO-2011, SPEC §5
 const double kSpsoAcceleration = 0.5 + std::numbers::ln2;      // SPSO-2011, SPEC §5
@@ -122,9 +123,13 @@ Swarm::Swarm(Problem problem, Options options)
   batch_row_.assign(size_, 0);
   key_.assign(dimension_, 0);
   links_.assign(size_ * size_, 0);
+  informants_.assign(size_ * size_, 0);
+  informant_count_.assign(size_, 0);
   local_best_.assign(size_, 0);
   centroid_.resize(dimension_);
   direction_.resize(dimension_);
+  random_cognitive_.resize(dimension_);
+  random_social_.resize(dimension_);
   best_.position = Eigen::VectorXd::Zero(dimension_);
   best_.fitness = kInf;
   best_internal_ = Eigen::VectorXd::Zero(dimension_);
@@ -182,6 +187,7 @@ Swarm::Swarm(Problem problem, Options options)
       draw_adaptive_links();
       break;
   }
+  index_informants();
   started_ = std::chrono::steady_clock::now();
 }
 
@@ -191,6 +197,17 @@ void Swarm::draw_adaptive_links() {
   for (std::size_t j = 0; j < size_; ++j) {
     links_[j * size_ + j] = 1;
     for (std::size_t k = 0; k < options_.informants; ++k) links_[j * size_ + random_.below(size_)] = 1;
+  }
+  index_informants();
+}
+
+void Swarm::index_informants() {
+  // Lists in increasing index order, so the lowest index wins ties as in a full scan.
+  for (std::size_t i = 0; i < size_; ++i) {
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < size_; ++j)
+      if (links_[j * size_ + i]) informants_[i * size_ + count++] = j;
+    informant_count_[i] = count;
   }
 }
 
@@ -227,8 +244,9 @@ void Swarm::compute_local_bests() {
   }
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t b = i;  // every particle informs itself
-    for (std::size_t j = 0; j < n; ++j)
-      if (links_[j * n + i] && personal_best_fitness_(j) < personal_best_fitness_(b)) b = j;
+    const std::size_t* list = informants_.data() + i * n;
+    for (std::size_t k = 0; k < informant_count_[i]; ++k)
+      if (personal_best_fitness_(list[k]) < personal_best_fitness_(b)) b = list[k];
     local_best_[i] = b;
   }
 }
@@ -245,84 +263,97 @@ void Swarm::move_particles() {
   last_inertia_ = w;
   const double c1 = cognitive_, c2 = social_;
 
+  const std::size_t n_dim = dimension_;
+  const double* lower = lower_.data();
+  const double* upper = upper_.data();
+  const double* range = range_.data();
+  const double* limit = velocity_limit_.data();
+  double* offset = centroid_.data();  // scratch: G − x of SPSO-2011
+  double* direction = direction_.data();
+  double* r1 = random_cognitive_.data();
+  double* r2 = random_social_.data();
+  // A local copy keeps the generator state in registers (stores through the double pointers
+  // below cannot alias it, but the compiler cannot see that for a member).
+  Random random = random_;
   for (std::size_t i = 0; i < size_; ++i) {
     const std::size_t l = local_best_[i];
+    double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
+    double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
+    const double* p = personal_best_.row(static_cast<Eigen::Index>(i)).data();
+    const double* g = personal_best_.row(static_cast<Eigen::Index>(l)).data();
     switch (options_.velocity) {
       case VelocityRule::inertia:
-        for (std::size_t d = 0; d < dimension_; ++d) {
-          const double x = positions_(i, d);
-          const double r1 = random_.uniform(), r2 = random_.uniform();
-          velocities_(i, d) = w * velocities_(i, d) + c1 * r1 * (personal_best_(i, d) - x) +
-                              c2 * r2 * (personal_best_(l, d) - x);
-        }
+        // Draws first (a serial chain), then arithmetic the compiler can vectorise.
+        random.fill_uniform_pairs(r1, r2, n_dim);
+        for (std::size_t d = 0; d < n_dim; ++d)
+          v[d] = w * v[d] + c1 * r1[d] * (p[d] - x[d]) + c2 * r2[d] * (g[d] - x[d]);
         break;
       case VelocityRule::constriction:
-        for (std::size_t d = 0; d < dimension_; ++d) {
-          const double x = positions_(i, d);
-          const double r1 = random_.uniform(), r2 = random_.uniform();
-          velocities_(i, d) = w * (velocities_(i, d) + c1 * r1 * (personal_best_(i, d) - x) +
-                                   c2 * r2 * (personal_best_(l, d) - x));
-        }
+        random.fill_uniform_pairs(r1, r2, n_dim);
+        for (std::size_t d = 0; d < n_dim; ++d)
+          v[d] = w * (v[d] + c1 * r1[d] * (p[d] - x[d]) + c2 * r2[d] * (g[d] - x[d]));
         break;
       case VelocityRule::spso2011: {
         // Centre G and radius |G − x| in range-scaled coordinates.
         double radius_sq = 0.0, dir_sq = 0.0;
-        for (std::size_t d = 0; d < dimension_; ++d) {
-          const double x = positions_(i, d);
-          const double p = personal_best_(i, d);
-          const double offset = l == i ? c1 * (p - x) / 2.0
-                                       : (c1 * (p - x) + c2 * (personal_best_(l, d) - x)) / 3.0;
-          centroid_(d) = offset;  // G − x, reused as scratch
-          const double scaled = offset / range_(d);
+        for (std::size_t d = 0; d < n_dim; ++d) {
+          offset[d] = l == i ? c1 * (p[d] - x[d]) / 2.0 : (c1 * (p[d] - x[d]) + c2 * (g[d] - x[d])) / 3.0;
+          const double scaled = offset[d] / range[d];
           radius_sq += scaled * scaled;
-          const double g = random_.normal();
-          direction_(d) = g;
-          dir_sq += g * g;
+        }
+        for (std::size_t d = 0; d < n_dim; ++d) {
+          direction[d] = random.normal();
+          dir_sq += direction[d] * direction[d];
         }
         // Radius uniform in [0, |G − x|], not uniform in volume (U^(1/D)): volume-uniform points
         // lie near the surface in 10-D and more, and the swarm then stagnates (measured on the
         // 10-D sphere: 58 after 20,000 evaluations instead of 1e-16).
-        const double radius = std::sqrt(radius_sq) * random_.uniform();
+        const double radius = std::sqrt(radius_sq) * random.uniform();
         const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
-        for (std::size_t d = 0; d < dimension_; ++d)
-          velocities_(i, d) = w * velocities_(i, d) + centroid_(d) + scale * direction_(d) * range_(d);
+        for (std::size_t d = 0; d < n_dim; ++d) v[d] = w * v[d] + offset[d] + scale * direction[d] * range[d];
         break;
       }
     }
-    for (std::size_t d = 0; d < dimension_; ++d) {
-      double v = std::clamp(velocities_(i, d), -velocity_limit_(d), velocity_limit_(d));
-      double x = positions_(i, d) + v;
-      const double lo = lower_(d), hi = upper_(d);
-      if (x < lo || x > hi) {
+    for (std::size_t d = 0; d < n_dim; ++d) {
+      double vd = std::clamp(v[d], -limit[d], limit[d]);
+      // A converged swarm's velocities decay geometrically into subnormal numbers, whose
+      // arithmetic is ~100 times slower on x86; such a velocity moves no coordinate of a real
+      // box, so it is set to zero (deterministically, unlike a flush-to-zero CPU mode).
+      if (std::abs(vd) < kNegligibleVelocity) vd = 0.0;
+      double xd = x[d] + vd;
+      const double lo = lower[d], hi = upper[d];
+      if (xd < lo || xd > hi) [[unlikely]] {
         switch (options_.bounds) {
           case BoundHandling::absorb:
-            x = std::clamp(x, lo, hi);
-            v = 0.0;
+            xd = std::clamp(xd, lo, hi);
+            vd = 0.0;
             break;
           case BoundHandling::reflect:
-            x = x < lo ? lo + (lo - x) : hi - (x - hi);
-            x = std::clamp(x, lo, hi);  // a step longer than the range cannot reflect back in
-            v = -v;
+            xd = xd < lo ? lo + (lo - xd) : hi - (xd - hi);
+            xd = std::clamp(xd, lo, hi);  // a step longer than the range cannot reflect back in
+            vd = -vd;
             break;
           case BoundHandling::random:
-            x = random_.uniform(lo, hi);
-            v = 0.0;
+            xd = random.uniform(lo, hi);
+            vd = 0.0;
             break;
         }
       }
-      velocities_(i, d) = v;
-      positions_(i, d) = x;
+      v[d] = vd;
+      x[d] = xd;
     }
   }
+  random_ = random;
 }
 
 void Swarm::evaluate_batch() {
-  for (std::size_t i = 0; i < size_; ++i)
-    for (std::size_t d = 0; d < dimension_; ++d)
-      decoded_(i, d) = is_integer_[d]
-                           ? decode_integer(positions_(i, d), problem_.variables[d].lower,
-                                            problem_.variables[d].upper)
-                           : positions_(i, d);
+  decoded_ = positions_;  // continuous columns as they are
+  for (std::size_t d = 0; d < dimension_; ++d) {
+    if (!is_integer_[d]) continue;
+    const double lo = problem_.variables[d].lower, hi = problem_.variables[d].upper;
+    double* column = decoded_.col(static_cast<Eigen::Index>(d)).data();
+    for (std::size_t i = 0; i < size_; ++i) column[i] = decode_integer(column[i], lo, hi);
+  }
   const std::size_t budget = options_.stopping.max_evaluations;
   const auto n = static_cast<Eigen::Index>(size_);
 
@@ -433,8 +464,12 @@ const IterationRecord& Swarm::step() {
   record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
   centroid_ = positions_.colwise().sum().transpose() / static_cast<double>(size_);
   double spread = 0.0;
-  for (std::size_t i = 0; i < size_; ++i)
-    spread += (positions_.row(static_cast<Eigen::Index>(i)).transpose() - centroid_).norm();
+  for (std::size_t i = 0; i < size_; ++i) {
+    const double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
+    double sq = 0.0;
+    for (std::size_t d = 0; d < dimension_; ++d) sq += (x[d] - centroid_(static_cast<Eigen::Index>(d))) * (x[d] - centroid_(static_cast<Eigen::Index>(d)));
+    spread += std::sqrt(sq);
+  }
   record.diversity = spread / static_cast<double>(size_) / range_.norm();
   record.inertia = last_inertia_;
   record.elapsed_s = elapsed_s();

@@ -65,11 +65,13 @@ struct Stopping {
                                      ///< 0 = off
 };
 
-/// All settings of a run. The defaults are the tuned continuous setting measured in
-/// results/baseline-functions.md (SPSO-2011 with adaptive random informants).
+/// All settings of a run. The defaults are the continuous setting chosen by measurement
+/// (results/baseline-functions.md): constriction with the von Neumann topology was the best of
+/// the 12 rule × topology pairs on the shifted benchmark set, and it also finds the 20-code
+/// ternary target of the tests in every seed tried.
 struct Options {
   std::size_t swarm_size = 40;                          ///< particles
-  VelocityRule velocity = VelocityRule::spso2011;       ///< velocity update rule
+  VelocityRule velocity = VelocityRule::constriction;   ///< velocity update rule
   InertiaSchedule inertia = InertiaSchedule::constant;  ///< schedule (inertia rule only)
   double inertia_start = 0.9;  ///< w at k = 0 (and the constant w), dimensionless
   double inertia_end = 0.4;    ///< w at k = K for linear and sigmoid, dimensionless
@@ -79,7 +81,7 @@ struct Options {
   std::optional<double> cognitive;
   /// Social (informants' best) coefficient c2; unset = the rule's own, as for `cognitive`.
   std::optional<double> social;
-  Topology topology = Topology::adaptive_random;  ///< informant links
+  Topology topology = Topology::von_neumann;  ///< informant links
   std::size_t informants = 3;  ///< adaptive_random: particles each particle informs (K)
   /// Velocity limit per dimension as a fraction of that dimension's range; ≤ 0 = no clamp.
   double velocity_clamp = 0.5;

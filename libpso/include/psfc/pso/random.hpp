@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace psfc::pso {
@@ -19,7 +20,8 @@ struct RandomState {
 
 class Random {
  public:
-  /// Seeds the four state words from splitmix64(seed), as the xoshiro authors recommend.
+  /// Seeds all state words from successive splitmix64(seed) outputs, as the xoshiro authors
+  /// recommend.
   explicit Random(std::uint64_t seed = 0) noexcept {
     std::uint64_t s = seed;
     for (auto& w : state_.words) w = splitmix64(s);
@@ -29,21 +31,20 @@ class Random {
   const RandomState& state() const noexcept { return state_; }
 
   /// Next 64 random bits.
-  std::uint64_t next() noexcept {
-    auto& s = state_.words;
-    const std::uint64_t result = rotl(s[1] * 5, 7) * 9;
-    const std::uint64_t t = s[1] << 17;
-    s[2] ^= s[0];
-    s[3] ^= s[1];
-    s[1] ^= s[2];
-    s[0] ^= s[3];
-    s[2] ^= t;
-    s[3] = rotl(s[3], 45);
-    return result;
+  std::uint64_t next() noexcept { return step(state_.words.data()); }
+
+  /// Fills `first[0..n)` and `second[0..n)` with uniforms in [0, 1) of 32-bit resolution, two
+  /// per 64-bit draw (high and low half): the swarm update needs two per coordinate.
+  void fill_uniform_pairs(double* first, double* second, std::size_t n) noexcept {
+    for (std::size_t d = 0; d < n; ++d) uniform_pair(first[d], second[d]);
   }
 
   /// Uniform in [0, 1): the top 53 bits scaled by 2^-53 (exact, no rounding up to 1).
   double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+  /// Two uniforms in [0, 1) with 32-bit resolution from one draw (the high and the low half):
+  /// the swarm update needs two per coordinate.
+  void uniform_pair(double& first, double& second) noexcept { split(next(), first, second); }
 
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
@@ -77,6 +78,22 @@ class Random {
   }
 
  private:
+  static void split(std::uint64_t r, double& first, double& second) noexcept {
+    first = static_cast<double>(r >> 32) * 0x1.0p-32;
+    second = static_cast<double>(r & 0xffffffffULL) * 0x1.0p-32;
+  }
+  // One xoshiro256** step of the lane whose four words start at s.
+  static std::uint64_t step(std::uint64_t* s) noexcept {
+    const std::uint64_t result = rotl(s[1] * 5, 7) * 9;
+    const std::uint64_t t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return result;
+  }
   static std::uint64_t rotl(std::uint64_t x, int k) noexcept { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) noexcept {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);

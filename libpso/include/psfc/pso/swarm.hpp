@@ -68,6 +68,7 @@ class Swarm {
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
+  void index_informants();
   void compute_local_bests();
   double inertia_weight(std::size_t k) const noexcept;
   void check_stopping();
@@ -83,7 +84,9 @@ class Swarm {
   Eigen::VectorXd lower_, upper_, range_, velocity_limit_;
   std::vector<char> is_integer_;
 
-  Eigen::MatrixXd positions_, velocities_, personal_best_;  // size_ × dimension_ (internal)
+  // Particle-major (one contiguous row per particle), size_ × dimension_, internal coordinates.
+  using ParticleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  ParticleMatrix positions_, velocities_, personal_best_;
   Eigen::VectorXd personal_best_fitness_;
   Eigen::MatrixXd decoded_;   // this iteration's decoded positions
   Eigen::VectorXd fitness_;   // this iteration's fitness per particle
@@ -96,8 +99,10 @@ class Swarm {
   double space_size_ = 0.0;  // points of an all-integer space (inf when huge)
 
   std::vector<std::uint8_t> links_;  // links_[j * size_ + i] != 0: j informs i
+  std::vector<std::size_t> informants_;       // informants of i at [i * size_, i * size_ + count)
+  std::vector<std::size_t> informant_count_;  // per particle
   std::vector<std::size_t> local_best_;
-  Eigen::VectorXd centroid_, direction_;
+  Eigen::VectorXd centroid_, direction_, random_cognitive_, random_social_;  // scratch
 
   double cognitive_ = 0.0, social_ = 0.0;
   std::size_t inertia_horizon_ = 0;  // K of the linear and sigmoid schedules
