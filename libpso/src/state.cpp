@@ -131,14 +131,13 @@ nlohmann::json Swarm::state_json() const {
   s["best"] = {{"position", vector(best_.position)},
                {"internal_position", vector(best_internal_)},
                {"fitness", number(best_.fitness)}};
-  json informants = json::array();
-  for (std::size_t i = 0; i < size_; ++i) {
+  json links = json::array();  // links[j]: the particles that j informs
+  for (std::size_t j = 0; j < size_; ++j) {
     json list = json::array();
-    for (std::size_t j = 0; j < size_; ++j)
-      if (links_[j * size_ + i]) list.push_back(j);
-    informants.push_back(std::move(list));
+    for (std::size_t k = 0; k < link_count_[j]; ++k) list.push_back(links_[j * link_capacity_ + k]);
+    links.push_back(std::move(list));
   }
-  s["informants"] = std::move(informants);
+  s["links"] = std::move(links);
   json cache = json::array();
   for (const auto& [key, fitness] : cache_) cache.push_back({{"position", key}, {"fitness", number(fitness)}});
   s["cache"] = std::move(cache);
@@ -208,22 +207,23 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
                              std::to_string(swarm.upper_(static_cast<Eigen::Index>(d))) + "]");
     }
 
-  const json& informants = read_array(member(s, "", "informants"), "/informants", swarm.size_);
-  std::fill(swarm.links_.begin(), swarm.links_.end(), std::uint8_t{0});
-  for (std::size_t i = 0; i < swarm.size_; ++i) {
-    const std::string path = "/informants/" + std::to_string(i);
-    if (!informants[i].is_array()) throw StateError(path, "expected an array of particle indices");
-    for (std::size_t k = 0; k < informants[i].size(); ++k) {
+  const json& links = read_array(member(s, "", "links"), "/links", swarm.size_);
+  std::fill(swarm.link_count_.begin(), swarm.link_count_.end(), std::size_t{0});
+  for (std::size_t j = 0; j < swarm.size_; ++j) {
+    const std::string path = "/links/" + std::to_string(j);
+    if (!links[j].is_array() || links[j].size() > swarm.link_capacity_)
+      throw StateError(path, "expected an array of at most " + std::to_string(swarm.link_capacity_) +
+                                 " particle indices (the topology's)");
+    for (std::size_t k = 0; k < links[j].size(); ++k) {
       const std::string p = path + "/" + std::to_string(k);
-      const auto j = read_count(informants[i][k], p);
-      if (j >= swarm.size_) throw StateError(p, "expected a particle index below " + std::to_string(swarm.size_));
-      swarm.links_[j * swarm.size_ + i] = 1;
+      const auto i = read_count(links[j][k], p);
+      if (i >= swarm.size_) throw StateError(p, "expected a particle index below " + std::to_string(swarm.size_));
+      swarm.links_[j * swarm.link_capacity_ + swarm.link_count_[j]++] = i;
     }
   }
 
   const json& cache = member(s, "", "cache");
   if (!cache.is_array()) throw StateError("/cache", "expected an array of {position, fitness}");
-  swarm.index_informants();
   swarm.cache_.clear();
   for (std::size_t e = 0; e < cache.size(); ++e) {
     const std::string path = "/cache/" + std::to_string(e);

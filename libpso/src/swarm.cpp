@@ -122,9 +122,6 @@ Swarm::Swarm(Problem problem, Options options)
   batch_fitness_.resize(size_);
   batch_row_.assign(size_, 0);
   key_.assign(dimension_, 0);
-  links_.assign(size_ * size_, 0);
-  informants_.assign(size_ * size_, 0);
-  informant_count_.assign(size_, 0);
   local_best_.assign(size_, 0);
   centroid_.resize(dimension_);
   direction_.resize(dimension_);
@@ -154,18 +151,33 @@ Swarm::Swarm(Problem problem, Options options)
     }
   personal_best_ = positions_;
 
-  // Informant links (links_[j * n + i]: j informs i); every particle informs itself.
+  // Informant links as "j informs" lists of fixed capacity (no N × N matrix: swarms of
+  // thousands of particles stay small). Every particle informs itself.
   const std::size_t n = size_;
-  const auto link = [&](std::size_t from, std::size_t to) { links_[from * n + to] = 1; };
   switch (options_.topology) {
     case Topology::global_best:
-      std::fill(links_.begin(), links_.end(), std::uint8_t{1});
+      link_capacity_ = 0;  // handled without lists
+      break;
+    case Topology::ring:
+      link_capacity_ = 3;
+      break;
+    case Topology::von_neumann:
+      link_capacity_ = 5;
+      break;
+    case Topology::adaptive_random:
+      link_capacity_ = options_.informants + 1;
+      break;
+  }
+  links_.assign(n * link_capacity_, 0);
+  link_count_.assign(n, 0);
+  switch (options_.topology) {
+    case Topology::global_best:
       break;
     case Topology::ring:
       for (std::size_t i = 0; i < n; ++i) {
-        link(i, i);
-        link((i + n - 1) % n, i);
-        link((i + 1) % n, i);
+        add_link(i, i);
+        add_link(i, (i + n - 1) % n);
+        add_link(i, (i + 1) % n);
       }
       break;
     case Topology::von_neumann: {
@@ -175,11 +187,11 @@ Swarm::Swarm(Problem problem, Options options)
       const std::size_t cols = n / rows;
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t r = i / cols, c = i % cols;
-        link(i, i);
-        link(((r + rows - 1) % rows) * cols + c, i);
-        link(((r + 1) % rows) * cols + c, i);
-        link(r * cols + (c + cols - 1) % cols, i);
-        link(r * cols + (c + 1) % cols, i);
+        add_link(i, i);
+        add_link(i, ((r + rows - 1) % rows) * cols + c);
+        add_link(i, ((r + 1) % rows) * cols + c);
+        add_link(i, r * cols + (c + cols - 1) % cols);
+        add_link(i, r * cols + (c + 1) % cols);
       }
       break;
     }
@@ -187,27 +199,23 @@ Swarm::Swarm(Problem problem, Options options)
       draw_adaptive_links();
       break;
   }
-  index_informants();
   started_ = std::chrono::steady_clock::now();
+}
+
+void Swarm::add_link(std::size_t from, std::size_t to) noexcept {
+  std::size_t* list = links_.data() + from * link_capacity_;
+  std::size_t& count = link_count_[from];
+  for (std::size_t k = 0; k < count; ++k)
+    if (list[k] == to) return;  // duplicates carry no information
+  if (count < link_capacity_) list[count++] = to;
 }
 
 void Swarm::draw_adaptive_links() {
   // SPSO-2011: each particle informs itself and `informants` particles drawn with replacement.
-  std::fill(links_.begin(), links_.end(), std::uint8_t{0});
+  std::fill(link_count_.begin(), link_count_.end(), std::size_t{0});
   for (std::size_t j = 0; j < size_; ++j) {
-    links_[j * size_ + j] = 1;
-    for (std::size_t k = 0; k < options_.informants; ++k) links_[j * size_ + random_.below(size_)] = 1;
-  }
-  index_informants();
-}
-
-void Swarm::index_informants() {
-  // Lists in increasing index order, so the lowest index wins ties as in a full scan.
-  for (std::size_t i = 0; i < size_; ++i) {
-    std::size_t count = 0;
-    for (std::size_t j = 0; j < size_; ++j)
-      if (links_[j * size_ + i]) informants_[i * size_ + count++] = j;
-    informant_count_[i] = count;
+    add_link(j, j);
+    for (std::size_t k = 0; k < options_.informants; ++k) add_link(j, random_.below(size_));
   }
 }
 
@@ -242,12 +250,16 @@ void Swarm::compute_local_bests() {
     std::fill(local_best_.begin(), local_best_.end(), g);
     return;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t b = i;  // every particle informs itself
-    const std::size_t* list = informants_.data() + i * n;
-    for (std::size_t k = 0; k < informant_count_[i]; ++k)
-      if (personal_best_fitness_(list[k]) < personal_best_fitness_(b)) b = list[k];
-    local_best_[i] = b;
+  // Each particle follows the best personal best among those that inform it (itself
+  // included); scanning informers in increasing index with a strict < keeps the lowest index
+  // on ties.
+  for (std::size_t i = 0; i < n; ++i) local_best_[i] = i;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t* list = links_.data() + j * link_capacity_;
+    for (std::size_t k = 0; k < link_count_[j]; ++k) {
+      const std::size_t i = list[k];
+      if (personal_best_fitness_(j) < personal_best_fitness_(local_best_[i])) local_best_[i] = j;
+    }
   }
 }
 

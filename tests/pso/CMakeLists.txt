@@ -7,4 +7,4 @@ add_executable(test-pso
   test_state.cpp
   test_stopping.cpp)
 target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
-catch_discover_tests(test-pso TEST_PREFIX "pso: ")
+catch_discover_tests(test-pso TEST_PREFIX "pso/")

@@ -12,7 +12,7 @@ namespace {
 BatchFitness parallel_rastrigin(int threads, std::vector<int>* thread_ids = nullptr) {
   const Eigen::VectorXd o = test::shift(8, 5.12);
   return [o, threads, thread_ids](const test::Positions& x, test::Fitness f) {
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads) schedule(static)
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
       double s = 80.0;
       for (Eigen::Index d = 0; d < x.cols(); ++d) {
@@ -58,9 +58,9 @@ TEST_CASE("1 and 2 OpenMP threads in the batch function give bit-identical runs"
   const Result two = minimize(Problem::box(8, -5.12, 5.12, parallel_rastrigin(2, &ids)), options_for(rule, topology, 7));
   INFO(to_string(rule) << " / " << to_string(topology));
   CHECK(test::same_result(one, two));
-  // Both threads really ran (the machine has at least two cores for OpenMP to use).
+  // Both threads really ran: static scheduling gives the second thread the second half of the rows.
   const bool second_thread_ran = std::find(ids.begin(), ids.end(), 1) != ids.end();
-  if (omp_get_num_procs() >= 2) CHECK(second_thread_ran);
+  CHECK(second_thread_ran);
 }
 
 TEST_CASE("an integer run with the cache is deterministic across thread counts") {

@@ -62,7 +62,7 @@ TEST_CASE("the state holds what the brief lists") {
   s.step();
   const json j = s.state_json();
   for (const char* key : {"positions", "velocities", "personal_best_positions", "personal_best_fitness", "best",
-                          "informants", "random", "iteration", "evaluations", "cache_hits", "stall_iterations",
+                          "links", "random", "iteration", "evaluations", "cache_hits", "stall_iterations",
                           "cache", "records", "inertia_horizon"})
     CHECK(j.contains(key));
   CHECK(j["iteration"] == 2);
@@ -104,8 +104,8 @@ TEST_CASE("malformed states raise StateError naming the JSON path") {
   bad["random"]["words"] = {1, 2, 3};
   CHECK(error_path(bad) == "/random/words");
   bad = good;
-  bad["informants"][4][0] = 99;
-  CHECK(error_path(bad) == "/informants/4/0");
+  bad["links"][4][0] = 99;
+  CHECK(error_path(bad) == "/links/4/0");
   bad = good;
   bad["format"] = "something-else";
   CHECK(error_path(bad) == "/format");

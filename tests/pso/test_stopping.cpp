@@ -114,7 +114,7 @@ TEST_CASE("records are consistent: best never rises, counters grow, diversity in
   CHECK(r.records.back().diversity < 0.01 * r.records.front().diversity);  // the swarm contracts
 }
 
-TEST_CASE("a run that nothing could end is refused; a finished swarm does not step") {
+TEST_CASE("a run that nothing could end is refused, and a finished swarm does not step") {
   CHECK_THROWS_AS(minimize(sphere(), Options{}), std::invalid_argument);
   Options cached_budget_only;
   cached_budget_only.stopping.max_evaluations = 10;

@@ -58,7 +58,7 @@ class Swarm {
   const Options& options() const noexcept { return options_; }
 
   /// Everything needed to continue: positions, velocities, personal bests and their fitness,
-  /// the best, the informant links, the generator state, counters, the stall counter, the cache,
+  /// the best, the informant links (`links[j]`: the particles j informs), the generator state, counters, the stall counter, the cache,
   /// the record history and the inertia horizon K. Non-finite numbers are written as the
   /// strings "inf", "-inf", "nan".
   nlohmann::json state_json() const;
@@ -68,7 +68,7 @@ class Swarm {
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
-  void index_informants();
+  void add_link(std::size_t from, std::size_t to) noexcept;
   void compute_local_bests();
   double inertia_weight(std::size_t k) const noexcept;
   void check_stopping();
@@ -98,9 +98,9 @@ class Swarm {
   std::map<std::vector<std::int64_t>, double> cache_;
   double space_size_ = 0.0;  // points of an all-integer space (inf when huge)
 
-  std::vector<std::uint8_t> links_;  // links_[j * size_ + i] != 0: j informs i
-  std::vector<std::size_t> informants_;       // informants of i at [i * size_, i * size_ + count)
-  std::vector<std::size_t> informant_count_;  // per particle
+  std::size_t link_capacity_ = 0;       // most particles one particle informs
+  std::vector<std::size_t> links_;      // j informs links_[j * capacity + k], k < link_count_[j]
+  std::vector<std::size_t> link_count_;
   std::vector<std::size_t> local_best_;
   Eigen::VectorXd centroid_, direction_, random_cognitive_, random_social_;  // scratch
 

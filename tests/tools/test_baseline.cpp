@@ -1,0 +1,73 @@
+// psfc-baseline functions, run tiny through its command line.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+struct Run {
+  int status = -1;
+  std::string out;
+};
+
+Run run(const std::string& arguments) {
+  // stderr goes to stdout only where a test wants to see it (suffix "2>&1" in `arguments`).
+  const std::string command = std::string(PSFC_BASELINE_EXE) + " " + arguments;
+  Run r;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.out.append(buffer, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("functions --json prints the cases and the overhead") {
+  const Run r = run("functions --functions sphere --dims 5 --budget 2000 --seeds 2 --json --overhead-evaluations 4000");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j.contains("cases"));
+  REQUIRE(j["cases"].is_array());
+  std::set<std::string> methods;
+  for (const auto& c : j["cases"]) {
+    CHECK(c["function"] == "sphere");
+    CHECK(c["dim"] == 5);
+    REQUIRE(c["median"].is_number());
+    REQUIRE(c["best"].is_number());
+    CHECK(c["best"].get<double>() >= 0.0);
+    CHECK(c["median"].get<double>() >= c["best"].get<double>());
+    methods.insert(c["method"].get<std::string>());
+  }
+  CHECK(methods == std::set<std::string>{"libpso", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_DIRECT_L", "LN_SBPLX"});
+  CHECK(j["cases"].size() == 6);
+  REQUIRE(j["overhead_ns_per_eval"].is_number());
+  CHECK(j["overhead_ns_per_eval"].get<double>() > 0.0);
+}
+
+TEST_CASE("the method filter and a real improvement: libpso on the 5-D sphere") {
+  const Run r = run("functions --functions sphere --dims 5 --methods libpso --budget 4000 --seeds 3 --json "
+                    "--overhead-evaluations 4000");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["cases"].size() == 1);
+  CHECK(j["cases"][0]["method"] == "libpso");
+  // The box is [-100, 100]^5: a random point errs by ~17,000; 4,000 evaluations get far below 1.
+  CHECK(j["cases"][0]["median"].get<double>() < 1.0);
+}
+
+TEST_CASE("a bad command line exits with status 2 and a usage line") {
+  for (const char* bad : {"functions --budget zero 2>&1", "functions --functions nosuch 2>&1", "2>&1",
+                          "functions --what 2>&1"}) {
+    const Run r = run(bad);
+    INFO(bad << ": " << r.out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("usage: psfc-baseline") != std::string::npos);
+  }
+}
