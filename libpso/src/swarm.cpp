@@ -130,7 +130,7 @@ Swarm::Swarm(Problem problem, Options options)
   best_.position = Eigen::VectorXd::Zero(dimension_);
   best_.fitness = kInf;
   best_internal_ = Eigen::VectorXd::Zero(dimension_);
-  if (stop.max_iterations > 0) records_.reserve(stop.max_iterations);
+  if (inertia_horizon_ > 0) records_.reserve(inertia_horizon_ + 1);  // no growth inside a run
 
   // Initial positions: injected ones first, then uniform in the box; then the velocities (a
   // fixed drawing order keeps the seed meaningful).
