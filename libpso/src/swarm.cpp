@@ -475,13 +475,7 @@ const IterationRecord& Swarm::step() {
     }
   record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
   centroid_ = positions_.colwise().sum().transpose() / static_cast<double>(size_);
-  double spread = 0.0;
-  for (std::size_t i = 0; i < size_; ++i) {
-    const double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
-    double sq = 0.0;
-    for (std::size_t d = 0; d < dimension_; ++d) sq += (x[d] - centroid_(static_cast<Eigen::Index>(d))) * (x[d] - centroid_(static_cast<Eigen::Index>(d)));
-    spread += std::sqrt(sq);
-  }
+  const double spread = (positions_.rowwise() - centroid_.transpose()).rowwise().norm().sum();
   record.diversity = spread / static_cast<double>(size_) / range_.norm();
   record.inertia = last_inertia_;
   record.elapsed_s = elapsed_s();

@@ -8,3 +8,8 @@ add_executable(test-pso
   test_stopping.cpp)
 target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
 catch_discover_tests(test-pso TEST_PREFIX "pso/")
+
+# Counts malloc, so in an executable of its own.
+add_executable(test-pso-allocation test_allocation.cpp)
+target_link_libraries(test-pso-allocation PRIVATE psfc::pso Catch2::Catch2WithMain)
+catch_discover_tests(test-pso-allocation TEST_PREFIX "pso/")

@@ -1,0 +1,64 @@
+// The hot path allocates nothing: once constructed, a swarm on a continuous problem steps without
+// a single heap allocation (every buffer sized up front, records reserved for the horizon).
+// malloc itself is counted (Eigen allocates with malloc, not operator new), so this test lives
+// in its own executable.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstddef>
+
+#include <psfc/pso/pso.hpp>
+
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* pointer, std::size_t size);
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* malloc(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(std::size_t count, std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+extern "C" void* realloc(void* pointer, std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(pointer, size);
+}
+
+namespace pso = psfc::pso;
+
+TEST_CASE("stepping a swarm allocates nothing, for every rule, topology and bound handling") {
+  const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011);
+  const auto topology = GENERATE(pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
+                                 pso::Topology::adaptive_random);
+  const auto bounds = GENERATE(pso::BoundHandling::absorb, pso::BoundHandling::reflect, pso::BoundHandling::random);
+  pso::Options options;
+  options.velocity = rule;
+  options.topology = topology;
+  options.bounds = bounds;
+  options.inertia = pso::InertiaSchedule::sigmoid;
+  options.stopping.max_iterations = 300;
+  const auto sphere = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) f(i) = (x.row(i).array() - 3.0).square().sum();
+  };
+  pso::Swarm swarm(pso::Problem::box(12, -5.0, 5.0, sphere), options);
+  swarm.step();
+  const long before = allocations.load();
+  while (!swarm.done()) swarm.step();
+  const long during = allocations.load() - before;
+  INFO(pso::to_string(rule) << " / " << pso::to_string(topology) << " / " << pso::to_string(bounds));
+  CHECK(during == 0);
+  CHECK(swarm.best().fitness < 1.0);  // it did work
+}
+
+TEST_CASE("the counter sees allocations (the test can fail)") {
+  const long before = allocations.load();
+  Eigen::VectorXd v(1000);
+  v.setZero();
+  CHECK(allocations.load() > before);
+}
