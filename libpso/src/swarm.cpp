@@ -367,7 +367,6 @@ void Swarm::evaluate_batch() {
     for (std::size_t i = 0; i < size_; ++i) column[i] = decode_integer(column[i], lo, hi);
   }
   const std::size_t budget = options_.stopping.max_evaluations;
-  const auto n = static_cast<Eigen::Index>(size_);
 
   if (!use_cache_) {
     const std::size_t m = budget > 0 ? std::min(size_, budget - evaluations_) : size_;
@@ -428,7 +427,6 @@ void Swarm::evaluate_batch() {
         ++cache_hits_;
     }
   }
-  (void)n;
   evaluations_ += m;
 }
 
