@@ -38,7 +38,8 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(NLopt REQUIRED)
+# Debian installs the C++ flavour under its own folder: ask for it by that name.
+find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(libpso)
