@@ -10,3 +10,9 @@ add_executable(test-eval
 target_link_libraries(test-eval PRIVATE psfc::eval Catch2::Catch2WithMain)
 target_include_directories(test-eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(test-eval TEST_PREFIX "eval: ")
+
+# field-report: visited bbcs per field and trajectory plots (a development aid, not a test).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_executable(field-report field_report.cpp)
+target_link_libraries(field-report PRIVATE psfc::eval CLI11::CLI11 PkgConfig::CAIRO)

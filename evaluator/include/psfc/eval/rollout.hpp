@@ -16,7 +16,7 @@
 namespace psfc::eval {
 
 /// Most targets a field may have (outcomes are kept in fixed storage, no allocation).
-inline constexpr int kMaxTargets = 16;
+inline constexpr int kMaxTargets = kMaxTargetsPerField;
 
 /// How a rollout runs. Defaults: SPEC §2 robot, no noise, SPEC §3 reach radius.
 struct RolloutOptions {
