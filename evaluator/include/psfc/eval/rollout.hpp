@@ -1,6 +1,33 @@
 // One rollout (SPEC §1): one controller driven through one field until every target is reached
 // or a target's time runs out. The optimiser's rollouts record nothing and allocate nothing
 // per step; pass a Recording to get the trajectory and the behaviour activations (Fig. 6).
+//
+//   const World world = load_world("experiments/fields/field02.json");
+//   const RolloutOutcome out = rollout(world, psfc::cdb::Controller(psfc::cdb::sfcr()));
+//   const FitnessTerms f = fitness(out, {});          // fitness.hpp, eq. 5
+//
+// One step: sweep the sonars the controller reads (cdb::sonars_read()), build the percept, ask
+// the controller (Controller::summary, or Controller::step when recording), integrate the exact
+// arc, then check the body against every segment. Target i is reached when d_goal < 0.15 m after
+// a step (or already at the start of its leg, with 0 steps); each target has its own budget
+// round(time_limit_s / dt) steps, counted from the previous target.
+//
+// Defined here (SPEC leaves them open):
+// - Collision: the step's move is undone (x, y back to the last free position) but the step's
+//   heading change is kept. A disc turning about its centre covers the same points, so that
+//   pose is free too; reverting the heading as well would make a deterministic controller
+//   repeat the blocked command until the time runs out. One collision per contact episode: a
+//   blocked step after an unblocked one. The clock runs on while the robot is blocked.
+// - Time-out: when a target's budget runs out before it is reached, the rollout ends. That
+//   target has Time = 1 and Way = distance left / leg length; every later target is never
+//   started: steps_used 0, leg_length_m the planned leg (previous target to it) and
+//   distance_left_m equal to it, so Time = Way = 1.
+// - Without noise, a step that leaves the pose bit-identical (zero command, or blocked and not
+//   turning) is a fixed point: every later step of the leg would be the same, so the remaining
+//   steps are accounted at once with the same additions (same bits as stepping them). A
+//   recording rollout steps them all.
+// - DeltaWallSq (SPEC §6) uses the controller's table's NEAR breakpoint b of d_left as the
+//   "both walls seen" distance.
 #pragma once
 
 #include <array>

@@ -1,0 +1,139 @@
+// The batch evaluator (SPEC §5, §6): libpso's batch signature, determinism across threads.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "psfc/cdb/rule_codes.hpp"
+#include "psfc/eval/batch.hpp"
+#include "psfc/eval/noise.hpp"
+#include "rollout_helpers.hpp"
+
+using namespace psfc::eval;
+namespace cdb = psfc::cdb;
+
+namespace {
+
+// Random decoded particles for a bbc: codes -1/0/1 as doubles, from a counter-based stream.
+Eigen::MatrixXd random_particles(int bbc, int rows, std::uint64_t seed) {
+  Eigen::MatrixXd m(rows, cdb::particle_length(bbc));
+  std::uint64_t k = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < m.cols(); ++c) m(r, c) = static_cast<double>(splitmix64(seed + k++) % 3) - 1.0;
+  }
+  return m;
+}
+
+std::vector<std::shared_ptr<const World>> some_worlds() {
+  const auto all = test::shipped_worlds();
+  return {all[1], all[3], all[5], all[8], all[10]};  // field02, 04, 06, 09, 11
+}
+
+}  // namespace
+
+TEST_CASE("batch: bit-identical fitness for 1 and 2 threads, and equal to each particle alone", "[batch]") {
+  const auto worlds = some_worlds();
+  const Weights weights{1.0, 1.0, 0.5, 2.0};
+  for (const int bbc : {3, 7}) {
+    const Eigen::MatrixXd particles = random_particles(bbc, 12, 100 + static_cast<std::uint64_t>(bbc));
+    BatchOptions one;
+    one.threads = 1;
+    BatchOptions two;
+    two.threads = 2;
+    const BatchEvaluator e1(worlds, cdb::sfcr(), bbc, weights, one);
+    const BatchEvaluator e2(worlds, cdb::sfcr(), bbc, weights, two);
+    Eigen::VectorXd f1(particles.rows()), f2(particles.rows());
+    e1(particles, f1);
+    e2(particles, f2);
+    for (Eigen::Index p = 0; p < particles.rows(); ++p) {
+      CHECK(f1[p] == f2[p]);
+      Eigen::VectorXd alone(1);
+      e2(particles.row(p), alone);
+      CHECK(alone[0] == f1[p]);
+    }
+    // Not all equal: different particles do differ (the test could not pass by accident).
+    CHECK(f1.maxCoeff() > f1.minCoeff());
+  }
+}
+
+TEST_CASE("batch: the sum over fields, in field order, of each field's rollout fitness", "[batch]") {
+  const auto worlds = some_worlds();
+  const Weights weights{1.0, 2.0, 1.0, 1.0};
+  const int bbc = 5;
+  const BatchEvaluator eval(worlds, cdb::sfcr(), bbc, weights);
+  const Eigen::MatrixXd particles = random_particles(bbc, 4, 9);
+  Eigen::MatrixXd per_field(4, static_cast<Eigen::Index>(worlds.size()));
+  eval.evaluate_fields(particles, per_field);
+  Eigen::VectorXd f(4);
+  eval(particles, f);
+  for (Eigen::Index p = 0; p < 4; ++p) {
+    const cdb::Controller controller(eval.table_for(particles.row(p).transpose()));
+    double sum = 0.0;
+    for (std::size_t w = 0; w < worlds.size(); ++w) {
+      const double direct = fitness(rollout(*worlds[w], controller), weights).total;
+      CHECK(per_field(p, static_cast<Eigen::Index>(w)) == direct);
+      sum += direct;
+    }
+    CHECK(f[p] == sum);
+  }
+}
+
+TEST_CASE("batch: table_for replaces exactly the bbc's rules", "[batch]") {
+  const BatchEvaluator eval(some_worlds(), cdb::sfcr(), 3, {});
+  Eigen::VectorXd codes(15);
+  codes << 0, 0, 0, 0, 0, /* lwall */ 0, 1, 0, 0, 0, /* rwall */ 0, 0, 1, 1, 0;
+  codes.tail(5) << 0, 0, 0, 0, 0;
+  codes.segment(10, 5) << 0, 0, 1, -1, 0;
+  Eigen::VectorXd full(15);
+  full << 0, 1, 0, 0, 0, 0, 0, 1, -1, 0, -1, -1, -1, 0, 0;  // lwall, rwall, goal
+  const cdb::RuleTable t = eval.table_for(full);
+  const cdb::RuleTable base = cdb::sfcr();
+  for (int b = 0; b < 8; ++b) {
+    if (b != 3) CHECK(t.bbcs[static_cast<std::size_t>(b)] == base.bbcs[static_cast<std::size_t>(b)]);
+  }
+  CHECK(t.bbcs[3].codes[1] == cdb::RuleCode{0, 1, 0, 0, 0});
+  CHECK(t.bbcs[3].codes[2] == cdb::RuleCode{0, 0, 1, -1, 0});
+  CHECK(t.bbcs[3].codes[3] == cdb::RuleCode{-1, -1, -1, 0, 0});
+  Eigen::VectorXd wrong(10);
+  wrong.setZero();
+  CHECK_THROWS_AS(eval.table_for(wrong), std::invalid_argument);
+  full[0] = 2.0;
+  CHECK_THROWS_AS(eval.table_for(full), std::invalid_argument);
+}
+
+TEST_CASE("batch: bad construction is rejected", "[batch]") {
+  CHECK_THROWS_AS(BatchEvaluator(some_worlds(), cdb::sfcr(), 8, {}), std::invalid_argument);
+  CHECK_THROWS_AS(BatchEvaluator({}, cdb::sfcr(), 1, {}), std::invalid_argument);
+}
+
+TEST_CASE("batch: noise is keyed by work item: same bits for 1 and 2 threads", "[batch][noise]") {
+  const auto worlds = some_worlds();
+  BatchOptions one;
+  one.threads = 1;
+  one.rollout.noise.std_m = 0.03;
+  one.rollout.noise.seed = 11;
+  BatchOptions two = one;
+  two.threads = 2;
+  const Eigen::MatrixXd particles = random_particles(7, 6, 3);
+  Eigen::VectorXd f1(6), f2(6), exact(6);
+  BatchEvaluator(worlds, cdb::sfcr(), 7, {}, one)(particles, f1);
+  BatchEvaluator(worlds, cdb::sfcr(), 7, {}, two)(particles, f2);
+  BatchEvaluator(worlds, cdb::sfcr(), 7, {})(particles, exact);
+  for (Eigen::Index p = 0; p < 6; ++p) CHECK(f1[p] == f2[p]);
+  CHECK(f1 != exact);
+}
+
+TEST_CASE("evaluate_table: per-field scores equal single rollouts", "[batch]") {
+  const auto worlds = some_worlds();
+  const cdb::Controller sfcr(cdb::sfcr());
+  BatchOptions two;
+  two.threads = 2;
+  const auto scores = evaluate_table(worlds, sfcr, {}, two);
+  REQUIRE(scores.size() == worlds.size());
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    const RolloutOutcome out = rollout(*worlds[w], sfcr);
+    CHECK(scores[w].field == worlds[w]->field.name);
+    CHECK(scores[w].terms.total == fitness(out, {}).total);
+    CHECK(scores[w].outcome.steps == out.steps);
+    CHECK(scores[w].reached_all == out.targets[0].reached);
+  }
+}
