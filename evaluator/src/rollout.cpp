@@ -120,6 +120,7 @@ RolloutOutcome rollout(const World& world, const cdb::Controller& controller, co
         out.steps_per_bbc[static_cast<std::size_t>(bbc)] += remaining;
         leg.zero_weight_steps += zero_weight ? remaining : 0;
         step += static_cast<std::uint64_t>(remaining);
+        out.fast_forward_steps += remaining;
       }
       pose = next;
       d_goal = distance_m(pose, target);

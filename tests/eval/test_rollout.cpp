@@ -45,6 +45,8 @@ TEST_CASE("rollout: driven straight into a wall, one collision episode, outside 
   CHECK(fast.targets[0].collisions == 1);
   CHECK(fast.final_pose.x_m == out.final_pose.x_m);
   CHECK(fast.steps_per_bbc == out.steps_per_bbc);
+  CHECK(fast.fast_forward_steps > 100);  // blocked and not turning: a fixed point
+  CHECK(out.fast_forward_steps == 0);     // a recording steps every step
 
   const FitnessTerms f = fitness(out, {1.0, 1.0, 1.0, 0.0});
   CHECK(f.coll == 1.0);

@@ -1,0 +1,214 @@
+// psfc-bench: how fast the evaluator runs (SPEC §2 simulator, §6 fitness): robot steps per
+// second on one core, rollouts per second, the speed-up from 1 to all threads of the batch
+// evaluator, and the per-step cost on generated fields of 50 to 400 segments. A benchmark, not
+// a test: it asserts nothing.
+//
+//   psfc-bench --fields experiments/fields [--json] [--seconds 2]
+//
+// Only simulated steps are counted: steps a rollout accounts at a fixed point without
+// simulating them (RolloutOutcome::fast_forward_steps) are left out of every rate.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "psfc/cdb/json_input.hpp"
+#include "psfc/cdb/rule_codes.hpp"
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/eval/batch.hpp"
+#include "psfc/eval/collision.hpp"
+#include "psfc/eval/fitness.hpp"
+#include "psfc/eval/noise.hpp"
+#include "psfc/eval/rollout.hpp"
+
+using namespace psfc;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// The 1-minute load average: other processes on the machine distort the speed-up.
+double load_average() {
+  double load = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Rate {
+  double seconds = 0.0;     // wall time of the measurement [s]
+  long long steps = 0;      // simulated steps
+  long long rollouts = 0;   // rollouts run
+};
+
+// All worlds' rollouts, repeated until `min_seconds` have passed; one thread.
+Rate single_thread(const std::vector<std::shared_ptr<const eval::World>>& worlds, const cdb::Controller& controller,
+                   double min_seconds) {
+  Rate r;
+  volatile double sink = 0.0;  // keeps the results alive
+  const Clock::time_point t0 = Clock::now();
+  do {
+    for (const auto& w : worlds) {
+      const eval::RolloutOutcome out = eval::rollout(*w, controller);
+      r.steps += out.steps - out.fast_forward_steps;
+      ++r.rollouts;
+      sink = sink + out.final_pose.x_m;
+    }
+    r.seconds = seconds_since(t0);
+  } while (r.seconds < min_seconds);
+  return r;
+}
+
+// The best (shortest) of `repeats` batch evaluations with the given thread count [s].
+double batch_seconds(const std::vector<std::shared_ptr<const eval::World>>& worlds, const Eigen::MatrixXd& particles,
+                     int threads, int repeats) {
+  eval::BatchOptions options;
+  options.threads = threads;
+  const eval::BatchEvaluator evaluator(worlds, cdb::sfcr(), 7, {}, options);
+  Eigen::VectorXd fitness(particles.rows());
+  double best = 1e300;
+  for (int k = 0; k < repeats; ++k) {
+    const Clock::time_point t0 = Clock::now();
+    evaluator(particles, fitness);
+    best = std::min(best, seconds_since(t0));
+  }
+  return best;
+}
+
+// A generated 10x10 m field of `segments` segments in all (4 outer walls + short random wall
+// pieces), with a few start/target pairs on free ground.
+struct GeneratedField {
+  std::vector<std::shared_ptr<const eval::World>> worlds;  // one per start/target pair, same geometry
+};
+
+GeneratedField generated_field(int segments, int pairs, std::uint64_t seed) {
+  std::uint64_t counter = seed * 1000003u;
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * eval::unit_uniform(eval::splitmix64(counter++)); };
+  eval::Field base;
+  base.name = "generated-" + std::to_string(segments);
+  base.time_limit_s = 60.0;
+  while (static_cast<int>(base.walls.size()) + eval::kOuterWallCount < segments) {
+    const double x = uniform(0.5, 9.5), y = uniform(0.5, 9.5), a = uniform(0.0, 6.283185307179586);
+    const double len = uniform(0.2, 0.6);
+    const eval::Segment s{{x, y}, {std::clamp(x + len * std::cos(a), 0.0, 10.0), std::clamp(y + len * std::sin(a), 0.0, 10.0)}};
+    base.walls.push_back(s);
+  }
+  const eval::FieldGeometry geometry = eval::make_field_geometry(10.0, 10.0, base.walls);
+  auto free_point = [&]() {
+    for (;;) {
+      const eval::Vec2 p{uniform(0.5, 9.5), uniform(0.5, 9.5)};
+      if (!eval::disc_overlaps_any(geometry.grid, p, 0.45)) return p;
+    }
+  };
+  GeneratedField out;
+  for (int k = 0; k < pairs; ++k) {
+    eval::Field f = base;
+    const eval::Vec2 s = free_point();
+    f.start = {s.x_m, s.y_m, uniform(-3.14, 3.14)};
+    f.targets = {free_point(), free_point()};
+    auto world = std::make_shared<eval::World>();
+    world->field = std::move(f);
+    world->geometry = geometry;
+    out.worlds.push_back(std::move(world));
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"psfc-bench: evaluator speed (steps/s per core, rollouts/s, thread speed-up, segment scaling)"};
+  std::string fields_dir = "experiments/fields";
+  bool json = false;
+  double seconds = 2.0;
+  int batch_rows = 32;
+  int repeats = 5;
+  app.add_option("--fields", fields_dir, "folder with field01.json ... field15.json")->capture_default_str();
+  app.add_flag("--json", json, "print one JSON object");
+  app.add_option("--seconds", seconds, "minimum time per single-thread measurement [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--batch-rows", batch_rows, "particles per batch in the speed-up measurement")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "batch evaluations per thread count (the best counts)")->capture_default_str()->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::vector<std::shared_ptr<const eval::World>> worlds;
+    for (int i = 1; i <= 15; ++i) {
+      const std::string name = (i < 10 ? "field0" : "field") + std::to_string(i) + ".json";
+      worlds.push_back(std::make_shared<const eval::World>(eval::load_world(std::filesystem::path(fields_dir) / name)));
+    }
+    const cdb::Controller sfcr(cdb::sfcr());
+
+    // 1. One core: steps and rollouts per second on the fifteen fields.
+    const Rate one = single_thread(worlds, sfcr, seconds);
+    const double steps_per_s = static_cast<double>(one.steps) / one.seconds;
+    const double rollouts_per_s = static_cast<double>(one.rollouts) / one.seconds;
+
+    // 2. Speed-up: the batch evaluator on batch_rows copies of SFCR's bbc7 particle (the same
+    // work in every row), 1 thread against all.
+    const int threads = omp_get_max_threads();
+    const std::vector<int> codes = cdb::particle_from_bbc_rules(7, cdb::sfcr().bbcs[7]);
+    Eigen::MatrixXd particles(batch_rows, static_cast<Eigen::Index>(codes.size()));
+    for (Eigen::Index r = 0; r < particles.rows(); ++r) {
+      for (Eigen::Index c = 0; c < particles.cols(); ++c) particles(r, c) = codes[static_cast<std::size_t>(c)];
+    }
+    const double t1 = batch_seconds(worlds, particles, 1, repeats);
+    const double tn = batch_seconds(worlds, particles, threads, repeats);
+    const double speedup = t1 / tn;
+    const double load = load_average();
+
+    // 3. Segment scaling: ns per simulated step on generated fields.
+    nlohmann::json scaling = nlohmann::json::array();
+    std::vector<std::pair<int, double>> scaling_rows;
+    for (const int segments : {50, 100, 200, 400}) {
+      const GeneratedField g = generated_field(segments, 16, static_cast<std::uint64_t>(segments));
+      const Rate r = single_thread(g.worlds, sfcr, seconds / 2.0);
+      const double ns = 1e9 * r.seconds / static_cast<double>(std::max<long long>(1, r.steps));
+      scaling.push_back({{"segments", segments}, {"ns_per_step", ns}, {"steps", r.steps}});
+      scaling_rows.emplace_back(segments, ns);
+    }
+
+    if (json) {
+      const nlohmann::json out = {{"steps_per_s_per_core", steps_per_s},
+                                  {"rollouts_per_s", rollouts_per_s},
+                                  {"threads", threads},
+                                  {"speedup", speedup},
+                                  {"batch_seconds_1_thread", t1},
+                                  {"batch_seconds_all_threads", tn},
+                                  {"batch_rollouts", batch_rows * static_cast<int>(worlds.size())},
+                                  {"single_thread_steps", one.steps},
+                                  {"single_thread_seconds", one.seconds},
+                                  {"load_average_1min", load},
+                                  {"segment_scaling", scaling}};
+      std::printf("%s\n", out.dump(2).c_str());
+    } else {
+      std::printf("fields: %s (15, SFCR)\n", fields_dir.c_str());
+      std::printf("steps/s per core:  %.0f  (%lld simulated steps in %.2f s, one thread)\n", steps_per_s, one.steps, one.seconds);
+      std::printf("rollouts/s (1 core): %.1f\n", rollouts_per_s);
+      std::printf("batch of %d rollouts: %.4f s on 1 thread, %.4f s on %d threads: speed-up %.3f\n",
+                  batch_rows * static_cast<int>(worlds.size()), t1, tn, threads, speedup);
+      std::printf("load average (1 min) after the speed-up runs: %.2f\n", load);
+      std::printf("segment scaling (generated 10x10 m fields, ns per simulated step):\n");
+      for (const auto& [segments, ns] : scaling_rows) std::printf("  %4d segments: %7.1f ns\n", segments, ns);
+      std::printf("  growth 50 -> 400: %.3fx\n", scaling_rows.back().second / scaling_rows.front().second);
+    }
+    return 0;
+  } catch (const cdb::InputError& e) {
+    std::fprintf(stderr, "psfc-bench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "psfc-bench: %s\n", e.what());
+    return 1;
+  }
+}
