@@ -8,6 +8,7 @@
 // Only simulated steps are counted: steps a rollout accounts at a fixed point without
 // simulating them (RolloutOutcome::fast_forward_steps) are left out of every rate.
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -48,43 +49,57 @@ double load_average() {
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct Rate {
-  double seconds = 0.0;     // wall time of the measurement [s]
-  long long steps = 0;      // simulated steps
-  long long rollouts = 0;   // rollouts run
+  double seconds = 0.0;        // wall time of the measurement [s]
+  long long steps = 0;         // simulated steps
+  long long rollouts = 0;      // rollouts run
+  double best_pass_ns = 1e300; // fastest pass over all worlds, ns per simulated step
 };
 
-// All worlds' rollouts, repeated until `min_seconds` have passed; one thread.
+// One pass = every world's rollout once; passes repeat until `min_seconds` have passed. One thread.
 Rate single_thread(const std::vector<std::shared_ptr<const eval::World>>& worlds, const cdb::Controller& controller,
-                   double min_seconds) {
-  Rate r;
+                   double min_seconds, Rate r = {}) {
   volatile double sink = 0.0;  // keeps the results alive
   const Clock::time_point t0 = Clock::now();
+  const double before = r.seconds;
   do {
+    const Clock::time_point p0 = Clock::now();
+    long long pass_steps = 0;
     for (const auto& w : worlds) {
       const eval::RolloutOutcome out = eval::rollout(*w, controller);
-      r.steps += out.steps - out.fast_forward_steps;
+      pass_steps += out.steps - out.fast_forward_steps;
       ++r.rollouts;
       sink = sink + out.final_pose.x_m;
     }
-    r.seconds = seconds_since(t0);
-  } while (r.seconds < min_seconds);
+    r.steps += pass_steps;
+    r.best_pass_ns = std::min(r.best_pass_ns, 1e9 * seconds_since(p0) / static_cast<double>(std::max(1LL, pass_steps)));
+    r.seconds = before + seconds_since(t0);
+  } while (r.seconds - before < min_seconds);
   return r;
 }
 
-// The best (shortest) of `repeats` batch evaluations with the given thread count [s].
-double batch_seconds(const std::vector<std::shared_ptr<const eval::World>>& worlds, const Eigen::MatrixXd& particles,
-                     int threads, int repeats) {
-  eval::BatchOptions options;
-  options.threads = threads;
-  const eval::BatchEvaluator evaluator(worlds, cdb::sfcr(), 7, {}, options);
+// Process CPU time (user + system, all threads) [s].
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// One timed batch evaluation: wall and CPU seconds.
+struct BatchTime {
+  double wall_s = 1e300;
+  double cpu_s = 0.0;
+};
+
+BatchTime time_batch(const eval::BatchEvaluator& evaluator, const Eigen::MatrixXd& particles) {
   Eigen::VectorXd fitness(particles.rows());
-  double best = 1e300;
-  for (int k = 0; k < repeats; ++k) {
-    const Clock::time_point t0 = Clock::now();
-    evaluator(particles, fitness);
-    best = std::min(best, seconds_since(t0));
-  }
-  return best;
+  const double c0 = cpu_seconds();
+  const Clock::time_point t0 = Clock::now();
+  evaluator(particles, fitness);
+  BatchTime t;
+  t.wall_s = seconds_since(t0);
+  t.cpu_s = cpu_seconds() - c0;
+  return t;
 }
 
 // A generated 10x10 m field of `segments` segments in all (4 outer walls + short random wall
@@ -163,24 +178,47 @@ int main(int argc, char** argv) {
     for (Eigen::Index r = 0; r < particles.rows(); ++r) {
       for (Eigen::Index c = 0; c < particles.cols(); ++c) particles(r, c) = codes[static_cast<std::size_t>(c)];
     }
-    const double t1 = batch_seconds(worlds, particles, 1, repeats);
-    const double tn = batch_seconds(worlds, particles, threads, repeats);
+    // Interleaved, best of `repeats` each: load from other processes changes over time.
+    eval::BatchOptions one_thread, all_threads;
+    one_thread.threads = 1;
+    all_threads.threads = threads;
+    const eval::BatchEvaluator e1(worlds, cdb::sfcr(), 7, {}, one_thread);
+    const eval::BatchEvaluator en(worlds, cdb::sfcr(), 7, {}, all_threads);
+    BatchTime b1, bn;
+    for (int k = 0; k < repeats; ++k) {
+      const BatchTime a = time_batch(e1, particles);
+      if (a.wall_s < b1.wall_s) b1 = a;
+      const BatchTime b = time_batch(en, particles);
+      if (b.wall_s < bn.wall_s) bn = b;
+    }
+    const double t1 = b1.wall_s, tn = bn.wall_s;
     const double speedup = t1 / tn;
+    // Share of the all-threads run in which its threads were on a CPU: 1 = every thread ran the
+    // whole time; about 1/threads = the other processes took the other cores.
+    const double cpu_share = bn.cpu_s / (bn.wall_s * threads);
     const double load = load_average();
 
-    // 3. Segment scaling: ns per simulated step on generated fields.
+    // 3. Segment scaling: ns per simulated step on generated fields, the four sizes measured in
+    // turn, repeatedly (so load changes hit them alike); the fastest pass of each counts.
+    const std::vector<int> sizes = {50, 100, 200, 400};
+    std::vector<GeneratedField> generated;
+    for (const int segments : sizes) generated.push_back(generated_field(segments, 16, static_cast<std::uint64_t>(segments)));
+    std::vector<Rate> rates(sizes.size());
+    for (int k = 0; k < repeats; ++k) {
+      for (std::size_t i = 0; i < sizes.size(); ++i) rates[i] = single_thread(generated[i].worlds, sfcr, seconds / (2.0 * repeats), rates[i]);
+    }
     nlohmann::json scaling = nlohmann::json::array();
     std::vector<std::pair<int, double>> scaling_rows;
-    for (const int segments : {50, 100, 200, 400}) {
-      const GeneratedField g = generated_field(segments, 16, static_cast<std::uint64_t>(segments));
-      const Rate r = single_thread(g.worlds, sfcr, seconds / 2.0);
-      const double ns = 1e9 * r.seconds / static_cast<double>(std::max<long long>(1, r.steps));
-      scaling.push_back({{"segments", segments}, {"ns_per_step", ns}, {"steps", r.steps}});
-      scaling_rows.emplace_back(segments, ns);
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      const double ns = rates[i].best_pass_ns;
+      const double mean_ns = 1e9 * rates[i].seconds / static_cast<double>(std::max<long long>(1, rates[i].steps));
+      scaling.push_back({{"segments", sizes[i]}, {"ns_per_step", ns}, {"mean_ns_per_step", mean_ns}, {"steps", rates[i].steps}});
+      scaling_rows.emplace_back(sizes[i], ns);
     }
 
     if (json) {
       const nlohmann::json out = {{"steps_per_s_per_core", steps_per_s},
+                                  {"steps_per_s_per_core_best_pass", 1e9 / one.best_pass_ns},
                                   {"rollouts_per_s", rollouts_per_s},
                                   {"threads", threads},
                                   {"speedup", speedup},
@@ -190,16 +228,19 @@ int main(int argc, char** argv) {
                                   {"single_thread_steps", one.steps},
                                   {"single_thread_seconds", one.seconds},
                                   {"load_average_1min", load},
+                                  {"cpu_share_all_threads", cpu_share},
                                   {"segment_scaling", scaling}};
       std::printf("%s\n", out.dump(2).c_str());
     } else {
       std::printf("fields: %s (15, SFCR)\n", fields_dir.c_str());
       std::printf("steps/s per core:  %.0f  (%lld simulated steps in %.2f s, one thread)\n", steps_per_s, one.steps, one.seconds);
+      std::printf("steps/s per core, fastest pass over the 15 fields: %.0f\n", 1e9 / one.best_pass_ns);
       std::printf("rollouts/s (1 core): %.1f\n", rollouts_per_s);
       std::printf("batch of %d rollouts: %.4f s on 1 thread, %.4f s on %d threads: speed-up %.3f\n",
                   batch_rows * static_cast<int>(worlds.size()), t1, tn, threads, speedup);
-      std::printf("load average (1 min) after the speed-up runs: %.2f\n", load);
-      std::printf("segment scaling (generated 10x10 m fields, ns per simulated step):\n");
+      std::printf("load average (1 min) after the speed-up runs: %.2f; CPU share of the %d-thread run: %.2f\n", load,
+                  threads, cpu_share);
+      std::printf("segment scaling (generated 10x10 m fields, ns per simulated step, fastest pass):\n");
       for (const auto& [segments, ns] : scaling_rows) std::printf("  %4d segments: %7.1f ns\n", segments, ns);
       std::printf("  growth 50 -> 400: %.3fx\n", scaling_rows.back().second / scaling_rows.front().second);
     }
