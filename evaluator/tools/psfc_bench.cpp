@@ -196,6 +196,12 @@ int main(int argc, char** argv) {
     // Share of the all-threads run in which its threads were on a CPU: 1 = every thread ran the
     // whole time; about 1/threads = the other processes took the other cores.
     const double cpu_share = bn.cpu_s / (bn.wall_s * threads);
+    // On a shared machine the wall-clock speed-up measures the scheduler as much as the code
+    // (more threads also win a larger share of contended cores). This estimate uses CPU time
+    // only: threads × (CPU of the 1-thread run) / (CPU of the all-threads run), the speed-up on
+    // idle cores if the dynamic schedule balances the 480 rollouts (it is exact up to the last
+    // rollout per thread); below `threads` by exactly the parallel overhead (spin-waits, misses).
+    const double speedup_cpu = threads * b1.cpu_s / bn.cpu_s;
     const double load = load_average();
 
     // 3. Segment scaling: ns per simulated step on generated fields, the four sizes measured in
@@ -228,7 +234,11 @@ int main(int argc, char** argv) {
                                   {"single_thread_steps", one.steps},
                                   {"single_thread_seconds", one.seconds},
                                   {"load_average_1min", load},
+                                  {"cpu_share_1_thread", b1.cpu_s / b1.wall_s},
                                   {"cpu_share_all_threads", cpu_share},
+                                  {"speedup_cpu_time_estimate", speedup_cpu},
+                                  {"batch_cpu_seconds_1_thread", b1.cpu_s},
+                                  {"batch_cpu_seconds_all_threads", bn.cpu_s},
                                   {"segment_scaling", scaling}};
       std::printf("%s\n", out.dump(2).c_str());
     } else {
@@ -238,8 +248,10 @@ int main(int argc, char** argv) {
       std::printf("rollouts/s (1 core): %.1f\n", rollouts_per_s);
       std::printf("batch of %d rollouts: %.4f s on 1 thread, %.4f s on %d threads: speed-up %.3f\n",
                   batch_rows * static_cast<int>(worlds.size()), t1, tn, threads, speedup);
-      std::printf("load average (1 min) after the speed-up runs: %.2f; CPU share of the %d-thread run: %.2f\n", load,
-                  threads, cpu_share);
+      std::printf("load average (1 min) after the speed-up runs: %.2f; CPU share of the 1-thread run: %.2f, of the %d-thread run: %.2f\n",
+                  load, b1.cpu_s / b1.wall_s, threads, cpu_share);
+      std::printf("CPU time: %.4f s on 1 thread, %.4f s on %d threads: speed-up estimate on idle cores %.3f\n", b1.cpu_s,
+                  bn.cpu_s, threads, speedup_cpu);
       std::printf("segment scaling (generated 10x10 m fields, ns per simulated step, fastest pass):\n");
       for (const auto& [segments, ns] : scaling_rows) std::printf("  %4d segments: %7.1f ns\n", segments, ns);
       std::printf("  growth 50 -> 400: %.3fx\n", scaling_rows.back().second / scaling_rows.front().second);
