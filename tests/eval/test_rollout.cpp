@@ -125,6 +125,12 @@ TEST_CASE("fitness: DeltaWallSq by hand in a corridor", "[fitness]") {
   CHECK(out.targets[0].steps_used == 10);
   CHECK(out.targets[0].delta_wall_sq_m2s == Approx(0.09).epsilon(1e-12));
   CHECK(fitness(out, {0, 0, 0, 10.0}).total == Approx(0.9).epsilon(1e-12));
+  // Standing still is a fixed point: stepped one by one (recording) it sums to the same bits.
+  Recording rec;
+  const RolloutOutcome stepped = rollout(world, cdb::Controller(test::all_zero_table()), {}, &rec);
+  CHECK(out.fast_forward_steps == 9);
+  CHECK(stepped.fast_forward_steps == 0);
+  CHECK(stepped.targets[0].delta_wall_sq_m2s == out.targets[0].delta_wall_sq_m2s);
   // The ±45° sonars' outer rays (52.5°) see both walls within d_front's b: bbc7, not bbc3.
   CHECK(out.steps_per_bbc[7] == 10);
 
