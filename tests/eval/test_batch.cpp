@@ -79,10 +79,6 @@ TEST_CASE("batch: the sum over fields, in field order, of each field's rollout f
 
 TEST_CASE("batch: table_for replaces exactly the bbc's rules", "[batch]") {
   const BatchEvaluator eval(some_worlds(), cdb::sfcr(), 3, {});
-  Eigen::VectorXd codes(15);
-  codes << 0, 0, 0, 0, 0, /* lwall */ 0, 1, 0, 0, 0, /* rwall */ 0, 0, 1, 1, 0;
-  codes.tail(5) << 0, 0, 0, 0, 0;
-  codes.segment(10, 5) << 0, 0, 1, -1, 0;
   Eigen::VectorXd full(15);
   full << 0, 1, 0, 0, 0, 0, 0, 1, -1, 0, -1, -1, -1, 0, 0;  // lwall, rwall, goal
   const cdb::RuleTable t = eval.table_for(full);
