@@ -7,9 +7,9 @@ F = {}
 F['field01'] = dict(description="free space: nothing between the start and a target across the office",
   walls=[], obstacles=[], start=[1.5,1.5,0.0], targets=[[7.5,7.0]], time_limit_s=60, situations=[0])
 F['field02'] = dict(description="goal against rwall (the paper's field 2): a long wall on the right, the target ahead and away from it",
-  walls=[[2.6,0.0,2.6,6.0]], obstacles=[], start=[2.0,1.0,PI/2], targets=[[1.0,7.5]], time_limit_s=60, situations=[0,1,4,5])
+  walls=[[2.6,0.0,2.6,8.0]], obstacles=[], start=[2.0,1.0,PI/2], targets=[[1.8,8.5]], time_limit_s=60, situations=[0,1,4,5])
 F['field03'] = dict(description="goal against lwall: field02 mirrored, a long wall on the left, the target ahead and away from it",
-  walls=[[7.4,0.0,7.4,6.0]], obstacles=[], start=[8.0,1.0,PI/2], targets=[[9.0,7.5]], time_limit_s=60, situations=[0,2,4,6])
+  walls=[[7.4,0.0,7.4,8.0]], obstacles=[], start=[8.0,1.0,PI/2], targets=[[8.2,8.5]], time_limit_s=60, situations=[0,2,4,6])
 F['field04'] = dict(description="corridor 1.5 m wide and 5 m long, target straight beyond its end",
   walls=[[2.0,4.25,7.0,4.25],[2.0,5.75,7.0,5.75]], obstacles=[], start=[1.0,5.0,0.0], targets=[[9.0,5.0]], time_limit_s=60, situations=[0,3,4,7])
 F['field05'] = dict(description="narrow corridor 1.0 m wide, the only way through a wall across the office",
