@@ -1,7 +1,9 @@
 // The batch evaluator (SPEC §5, §6): libpso's batch signature, determinism across threads.
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <memory>
+#include <type_traits>
 
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/batch.hpp"
@@ -28,7 +30,26 @@ std::vector<std::shared_ptr<const World>> some_worlds() {
   return {all[1], all[3], all[5], all[8], all[10]};  // field02, 04, 06, 09, 11
 }
 
+// libpso's psfc::pso::BatchFitness, spelled out here (the evaluator knows libpso only by it).
+using BatchFitness = std::function<void(const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd>)>;
+static_assert(std::is_convertible_v<std::reference_wrapper<const BatchEvaluator>, BatchFitness>);
+static_assert(std::is_convertible_v<BatchEvaluator, BatchFitness>);
+
 }  // namespace
+
+TEST_CASE("batch: through a std::function of libpso's signature, on a block of a larger matrix", "[batch]") {
+  const auto worlds = some_worlds();
+  const BatchEvaluator eval(worlds, cdb::sfcr(), 1, {});
+  const BatchFitness f = std::cref(eval);
+  const Eigen::MatrixXd big = random_particles(1, 6, 21);
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(8);
+  f(big.topRows(3), out.segment(2, 3));  // Ref to blocks: strided rows, offset output
+  Eigen::VectorXd direct(3);
+  eval(Eigen::MatrixXd(big.topRows(3)), direct);
+  CHECK(out[0] == 0.0);
+  CHECK(out[5] == 0.0);
+  for (int p = 0; p < 3; ++p) CHECK(out[2 + p] == direct[p]);
+}
 
 TEST_CASE("batch: bit-identical fitness for 1 and 2 threads, and equal to each particle alone", "[batch]") {
   const auto worlds = some_worlds();
