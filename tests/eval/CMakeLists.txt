@@ -25,7 +25,14 @@ target_compile_definitions(test-eval-allocation PRIVATE PSFC_FIELDS_DIR="${PROJE
 catch_discover_tests(test-eval-allocation TEST_PREFIX "eval: ")
 
 # field-report: visited bbcs per field and trajectory plots (a development aid, not a test).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_executable(field-report field_report.cpp)
-target_link_libraries(field-report PRIVATE psfc::eval CLI11::CLI11 PkgConfig::CAIRO)
+# Optional: skipped (with a message) where cairo is not installed.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+endif()
+if(CAIRO_FOUND)
+  add_executable(field-report field_report.cpp)
+  target_link_libraries(field-report PRIVATE psfc::eval CLI11::CLI11 PkgConfig::CAIRO)
+else()
+  message(STATUS "psfc: cairo not found, field-report is not built")
+endif()
