@@ -1,0 +1,146 @@
+// An experiment (SPEC §7): which bbc to optimise, on which fields, with which weights, base
+// table, swarm settings, seed and outputs; or a list of such stages run in turn on the table
+// built so far (experiments/all.json). psfc-optimize and psfc-eval read it with the strict
+// reader of libcdb: unknown keys are errors and every fault names the file and JSON path.
+//
+//   psfc::eval::Experiment e = psfc::eval::load_experiment("experiments/bbc7.json");
+//   for (const psfc::eval::Stage& s : e.stages) { /* s.bbc, s.field_files, s.weights, s.swarm */ }
+//   e.hash;   // "sha256:…" of everything that affects the result, field contents included
+//
+// A single-bbc experiment file:
+//   {"format": "psfc-experiment", "version": 1, "name": "bbc7", "description": "...",
+//    "bbc": 7, "fields": ["fields/field05.json", ...],          (relative to the experiment file)
+//    "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1},
+//    "base": "sfcr",                                            (or a rule-table path, relative
+//                                                               to the experiment file)
+//    "swarm": {"size": 20, "iterations": 15, ...},               (see SwarmSettings)
+//    "protect": {"penalty": 100},                                (see Protection)
+//    "seed": 1, "threads": 0, "sonar_noise_std_m": 0.0,
+//    "output": {"table": "results/bbc7.json", "log": "results/bbc7-log.csv"}}
+// A staged file replaces bbc/fields/weights/swarm/protect/sonar_noise_std_m by
+//   "stages": ["bbc0.json", ..., "bbc7.json"]  (single-bbc experiment files, relative to it)
+// and may add "evaluation": {"fields": [...], "weights": {...}}, the fields and weights a full
+// table is judged on (Table II); every stage then also protects those fields (Protection).
+//
+// Output paths are relative to the working directory (as a shell user expects of an output
+// option), not to the experiment file; the fields, stages and base are relative to the file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/eval/fitness.hpp"
+#include "psfc/pso/options.hpp"
+
+namespace psfc::eval {
+
+inline constexpr const char* kExperimentFormat = "psfc-experiment";
+inline constexpr int kExperimentVersion = 1;
+
+/// The swarm of one stage, named like libpso's Options. Defaults: the author's modified PSO
+/// (inertia rule with the sigmoid decreasing inertia weight, SPEC §5), rounding integer coding
+/// (libpso's only one for integers), the base table's codes seeding one particle.
+struct SwarmSettings {
+  std::size_t size = 20;               ///< "size": particles
+  std::size_t iterations = 15;         ///< "iterations": iteration limit K (>= 1)
+  std::size_t evaluation_budget = 0;   ///< "evaluation_budget": distinct evaluations; 0 = off
+  std::size_t stall_iterations = 0;    ///< "stall_iterations": stop after this many without
+                                       ///< improvement; 0 = off
+  pso::VelocityRule velocity = pso::VelocityRule::inertia;       ///< "velocity"
+  pso::InertiaSchedule inertia = pso::InertiaSchedule::sigmoid;  ///< "inertia"
+  double inertia_start = 0.9;          ///< "inertia_start": w_s, dimensionless
+  double inertia_end = 0.4;            ///< "inertia_end": w_e, dimensionless
+  double sigmoid_n = 0.25;             ///< "sigmoid_n": SDIW n, dimensionless
+  std::optional<double> cognitive;     ///< "cognitive": c1 of the velocity rule; unset = rule's own
+  std::optional<double> social;        ///< "social": c2 of the velocity rule; unset = rule's own
+  pso::Topology topology = pso::Topology::global_best;  ///< "topology" (the paper's gbest PSO)
+  std::size_t informants = 3;          ///< "informants": adaptive_random only
+  double velocity_clamp = 0.2;         ///< "velocity_clamp": fraction of the range; <= 0 = none
+  pso::BoundHandling bounds = pso::BoundHandling::absorb;  ///< "bounds"
+  bool seed_base = true;               ///< "seed_base": the base table's codes are particle 0
+  bool cache = true;                   ///< "cache": evaluate each distinct code vector once
+};
+
+/// How a stage keeps the fields it may not make worse [chosen, see results/table2.md]: the
+/// stage objective is Σ_fields f + penalty · Σ_protected max(0, f − f_base), f_base being the
+/// field's fitness under the stage's base table. Training fields are protected with the stage
+/// weights, the experiment's evaluation fields (staged experiments) with the evaluation
+/// weights. With seed_base the base is in the swarm, so the result never scores worse than it.
+struct Protection {
+  double penalty = 100.0;  ///< "penalty": per unit of fitness lost on a protected field; 0 = off
+};
+
+/// One bbc's optimisation.
+struct Stage {
+  std::string name;                               ///< "name"
+  std::string description;                        ///< "description"
+  std::filesystem::path file;                     ///< the stage's experiment file
+  int bbc = 7;                                    ///< "bbc": 0..7
+  std::vector<std::filesystem::path> field_files; ///< "fields", resolved against `file`
+  Weights weights;                                ///< "weights": c1..c4 of eq. 5
+  SwarmSettings swarm;                            ///< "swarm"
+  Protection protect;                             ///< "protect"
+  std::uint64_t seed = 1;                         ///< "seed" (after any override)
+  double sonar_noise_std_m = 0.0;                 ///< "sonar_noise_std_m": 0 = exact sonars [m]
+};
+
+/// What a full table is judged on (staged experiments; psfc-eval --experiment, Table II).
+struct Evaluation {
+  std::vector<std::filesystem::path> field_files;  ///< "fields", resolved against the file
+  Weights weights;                                 ///< "weights"
+};
+
+/// Where the results go (relative to the working directory).
+struct OutputPaths {
+  std::filesystem::path table;  ///< "table": the rule table JSON
+  std::filesystem::path log;    ///< "log": the per-iteration CSV
+};
+
+/// Overrides from the command line (psfc-optimize --seed/--threads).
+struct ExperimentOverrides {
+  std::optional<std::uint64_t> seed;  ///< stage k gets seed + k (k = 0 for a single stage)
+  std::optional<int> threads;         ///< OpenMP threads, 0 = all
+};
+
+struct Experiment {
+  std::string name;                  ///< "name"
+  std::string description;           ///< "description"
+  std::filesystem::path file;        ///< as given to load_experiment
+  bool staged = false;               ///< true: read from a "stages" file
+  std::string base = "sfcr";         ///< "base" of the first stage: "sfcr" or a table path
+                                     ///< (resolved against the file)
+  cdb::RuleTable base_table;         ///< that table, loaded
+  std::vector<Stage> stages;         ///< one for a single-bbc experiment
+  std::optional<Evaluation> evaluation;  ///< "evaluation" (staged only), else none
+  int threads = 0;                   ///< "threads": 0 = all (does not change the result)
+  OutputPaths output;                ///< "output"
+  nlohmann::json canonical;          ///< everything that affects the result, fields included
+  std::string hash;                  ///< "sha256:" + hex SHA-256 of canonical.dump()
+};
+
+/// Reads and validates an experiment, its stages, fields (each read and checked with
+/// load_field) and base table. Every fault is a psfc::cdb::InputError naming the file and
+/// JSON path. A staged file's stages ignore their own "base", "threads" and "output".
+[[nodiscard]] Experiment load_experiment(const std::filesystem::path& path,
+                                         const ExperimentOverrides& overrides = {});
+
+/// libpso options of a stage (the base codes as particle 0 when seed_base).
+[[nodiscard]] pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base);
+
+/// The evaluation fields of an experiment: its "evaluation" fields, else the union of the
+/// stages' fields in order of first appearance.
+[[nodiscard]] std::vector<std::filesystem::path> evaluation_fields(const Experiment& e);
+/// The weights a full table is judged with: "evaluation" weights, else the single stage's.
+/// Throws std::invalid_argument for a staged experiment without "evaluation".
+[[nodiscard]] Weights evaluation_weights(const Experiment& e);
+
+/// Hex SHA-256 of a byte string, "sha256:" prefixed (OpenSSL).
+[[nodiscard]] std::string content_hash(const std::string& bytes);
+
+}  // namespace psfc::eval
