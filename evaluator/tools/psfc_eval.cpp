@@ -1,0 +1,176 @@
+// psfc-eval TABLE [FIELD.json...]: runs a rule table (a file, or "sfcr" by name) on fields and
+// prints per field the fitness (eq. 5) and its terms, as a table or as JSON; optionally draws
+// per field the trajectory and the behaviour weights over time (PNG).
+//
+// Exit status: 0 done, 1 a failure while running, 2 bad input or command line.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "pictures.hpp"
+#include "psfc/cdb/controller.hpp"
+#include "psfc/cdb/json_input.hpp"
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/eval/batch.hpp"
+#include "psfc/eval/experiment.hpp"
+#include "psfc/eval/rollout.hpp"
+#include "stage_objective.hpp"
+#include "tool_info.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace cdb = psfc::cdb;
+namespace eval = psfc::eval;
+namespace tools = psfc::tools;
+
+constexpr const char* kUsage =
+    "usage: psfc-eval TABLE|sfcr [FIELD.json...] [--experiment EXPERIMENT.json] [--weights c1,c2,c3,c4] "
+    "[--json] [--pictures DIR] [--threads N] (see --help)";
+
+struct Args {
+  std::string table;
+  std::vector<std::string> fields;
+  std::string experiment;
+  std::vector<double> weights;
+  bool json = false;
+  std::string pictures;
+  int threads = 0;
+};
+
+cdb::RuleTable load_table(const std::string& name) {
+  const auto names = cdb::named_table_names();
+  for (const auto& n : names) {
+    if (n == name) return cdb::named_table(name);
+  }
+  if (!fs::is_regular_file(name)) {
+    throw cdb::InputError(name, "", "no such rule-table file (and not a named table: sfcr)");
+  }
+  return cdb::load_rule_table(name);
+}
+
+int run(const Args& args) {
+  const cdb::RuleTable table = load_table(args.table);
+  std::optional<eval::Experiment> experiment;
+  if (!args.experiment.empty()) experiment = eval::load_experiment(args.experiment);
+
+  std::vector<fs::path> field_files(args.fields.begin(), args.fields.end());
+  if (field_files.empty() && experiment) field_files = eval::evaluation_fields(*experiment);
+  if (field_files.empty()) throw CLI::ValidationError("no fields: give FIELD.json files or --experiment");
+
+  eval::Weights weights;
+  if (!args.weights.empty()) {
+    weights = {args.weights[0], args.weights[1], args.weights[2], args.weights[3]};
+  } else if (experiment) {
+    weights = eval::evaluation_weights(*experiment);
+  }
+
+  tools::WorldCache cache;
+  const std::vector<tools::WorldPtr> worlds = cache.get(field_files);
+  const cdb::Controller controller(table);
+  eval::BatchOptions options;
+  options.threads = args.threads;
+  if (experiment && experiment->stages.size() == 1) {
+    options = tools::batch_options(experiment->stages.front(), args.threads);
+  }
+  const std::vector<eval::FieldScore> scores = eval::evaluate_table(worlds, controller, weights, options);
+
+  double total = 0.0;
+  for (const auto& s : scores) total += s.terms.total;
+  const std::string table_name = args.table == "sfcr" ? "SFCR" : (table.name.empty() ? args.table : table.name);
+
+  if (args.json) {
+    nlohmann::json out = {{"table", args.table},
+                          {"weights", {{"c1", weights.c1}, {"c2", weights.c2}, {"c3", weights.c3}, {"c4", weights.c4}}}};
+    nlohmann::json fields = nlohmann::json::array();
+    for (std::size_t i = 0; i < scores.size(); ++i) {
+      const auto& s = scores[i];
+      fields.push_back({{"field", s.field},
+                        {"file", field_files[i].generic_string()},
+                        {"fitness", s.terms.total},
+                        {"time", s.terms.time},
+                        {"way", s.terms.way},
+                        {"coll", s.terms.coll},
+                        {"wall", s.terms.wall},
+                        {"reached", s.reached_all}});
+    }
+    out["fields"] = fields;
+    out["total"] = total;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("%s on %zu fields, weights c1..c4 = %g %g %g %g\n", table_name.c_str(), scores.size(), weights.c1,
+                weights.c2, weights.c3, weights.c4);
+    std::printf("%-10s %10s %8s %8s %6s %9s  %s\n", "field", "fitness", "time", "way", "coll", "wall", "reached");
+    for (const auto& s : scores) {
+      std::printf("%-10s %10.4f %8.4f %8.4f %6g %9.4f  %s\n", s.field.c_str(), s.terms.total, s.terms.time,
+                  s.terms.way, s.terms.coll, s.terms.wall, s.reached_all ? "yes" : "no");
+    }
+    std::printf("%-10s %10.4f\n", "total", total);
+  }
+
+  if (!args.pictures.empty()) {
+    const fs::path dir = args.pictures;
+    fs::create_directories(dir);
+    for (std::size_t i = 0; i < worlds.size(); ++i) {
+      eval::Recording recording;
+      (void)eval::rollout(*worlds[i], controller, options.rollout, &recording);
+      const std::string name = worlds[i]->field.name;
+      const std::string title = table_name + " on " + name;
+      tools::draw_field_picture(worlds[i]->field, recording, scores[i].terms, title, dir / (name + "-path.png"));
+      tools::draw_weights_picture(worlds[i]->field, recording, title, dir / (name + "-weights.png"));
+    }
+    if (!args.json) std::printf("pictures: %s/<field>-path.png, <field>-weights.png\n", dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"psfc-eval: run a rule table on fields and report the fitness (eq. 5) and its terms"};
+  app.set_version_flag("--version", "psfc-eval " + tools::tool_version());
+  Args args;
+  app.add_option("table", args.table, "rule table JSON, or \"sfcr\" for the single context rules")->required();
+  app.add_option("fields", args.fields, "field JSON files (default: the experiment's)");
+  app.add_option("--experiment", args.experiment, "take fields and weights from this experiment")
+      ->check(CLI::ExistingFile);
+  app.add_option("--weights", args.weights, "c1,c2,c3,c4 of eq. 5 (default: the experiment's, else 1,1,1,1)")
+      ->delimiter(',')
+      ->expected(4)
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--json", args.json, "one JSON object: fields (field, fitness, time, way, coll, wall, reached), total");
+  app.add_option("--pictures", args.pictures, "write DIR/<field>-path.png and DIR/<field>-weights.png");
+  app.add_option("--threads", args.threads, "OpenMP threads, 0 = all")->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "psfc-eval: " << e.what() << "\n" << kUsage << "\n";
+    return 2;
+  }
+  try {
+    return run(args);
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "psfc-eval: " << e.what() << "\n" << kUsage << "\n";
+    return 2;
+  } catch (const cdb::InputError& e) {
+    std::cerr << "psfc-eval: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "psfc-eval: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "psfc-eval: " << e.what() << "\n";
+    return 1;
+  }
+}
