@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -125,7 +126,9 @@ Checkpoint read_checkpoint(const fs::path& path, const eval::Experiment& e) {
   const std::string file = path.string();
   cdb::JsonObjectReader r(doc, file);
   if (r.string("format") != kCheckpointFormat) r.fail("format", std::string("expected \"") + kCheckpointFormat + "\"");
-  r.integer("version", kCheckpointVersion, kCheckpointVersion);
+  if (r.integer("version", kCheckpointVersion, kCheckpointVersion) != kCheckpointVersion) {
+    r.fail("version", "expected " + std::to_string(kCheckpointVersion));
+  }
   (void)r.string("experiment");
   const std::string hash = r.string("experiment_hash");
   if (hash != e.hash) {
@@ -228,6 +231,13 @@ int run(const Args& args) {
     return g_signal == SIGTERM ? 143 : 130;
   };
 
+  // Test hook: deliver a real signal to this process after N iterations, so the tests can
+  // interrupt at an exact point (PSFC_TEST_INTERRUPT_AFTER=N, PSFC_TEST_INTERRUPT_SIGNAL=TERM).
+  std::size_t interrupt_after = 0;
+  int interrupt_signal = SIGINT;
+  if (const char* n = std::getenv("PSFC_TEST_INTERRUPT_AFTER")) interrupt_after = std::strtoull(n, nullptr, 10);
+  if (const char* sig = std::getenv("PSFC_TEST_INTERRUPT_SIGNAL"); sig && std::string(sig) == "TERM") interrupt_signal = SIGTERM;
+
   const std::size_t first_stage = checkpoint ? checkpoint->stage : 0;
   for (std::size_t k = first_stage; k < e.stages.size(); ++k) {
     const eval::Stage& stage = e.stages[k];
@@ -266,6 +276,7 @@ int run(const Args& args) {
       p.evaluations_per_s = stage_s > 0 ? static_cast<double>(record.evaluations - evaluations_at_start) / stage_s : 0.0;
       p.seconds_left = per_iteration_s * static_cast<double>(total_iterations > done_iterations ? total_iterations - done_iterations : 0);
       progress.update(p, swarm->done());
+      if (interrupt_after != 0 && iterations_here == interrupt_after) std::raise(interrupt_signal);
       if (g_signal != 0 && !swarm->done()) return write_checkpoint(k, swarm->state_json());
     }
     iterations_before += stage.swarm.iterations;
@@ -387,7 +398,9 @@ int main(int argc, char** argv) {
   app.add_option("experiment", args.experiment, "experiment JSON (SPEC §7), e.g. experiments/bbc7.json")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--seed", args.seed, "seed of the swarm (stage k of a staged experiment gets seed + k)");
+  std::optional<std::int64_t> seed;
+  app.add_option("--seed", seed, "seed of the swarm (stage k of a staged experiment gets seed + k)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", args.threads, "OpenMP threads, 0 = all (the result does not depend on it)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--output", args.output, "rule table to write (default: the experiment's output.table)");
@@ -405,6 +418,7 @@ int main(int argc, char** argv) {
     std::cerr << "psfc-optimize: " << e.what() << "\n" << kUsage << "\n";
     return 2;
   }
+  if (seed) args.seed = static_cast<std::uint64_t>(*seed);
   try {
     return run(args);
   } catch (const cdb::InputError& e) {

@@ -1,0 +1,128 @@
+// psfc-eval, run small through its command line: the table and --json outputs, the weights,
+// the pictures, bad input.
+#include <catch2/catch.hpp>
+
+#include <cairo.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_tool.hpp"
+
+namespace fs = std::filesystem;
+using psfc::test::fresh_dir;
+using psfc::test::run_tool;
+using psfc::test::slurp;
+using psfc::test::write_text;
+
+namespace {
+const fs::path kFields = fs::path(PSFC_SOURCE_DIR) / "experiments" / "fields";
+std::string field(const std::string& name) { return (kFields / (name + ".json")).string(); }
+const std::string kExe = PSFC_EVAL_EXE;
+
+std::uint32_t be32(const std::string& s, std::size_t at) {
+  return (std::uint32_t(std::uint8_t(s[at])) << 24) | (std::uint32_t(std::uint8_t(s[at + 1])) << 16) |
+         (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
+}
+}  // namespace
+
+TEST_CASE("--json prints one object with a fields list and the total") {
+  const fs::path dir = fresh_dir("eval-json");
+  const auto r = run_tool(kExe, "sfcr " + field("field01") + " " + field("field10") + " --json", dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["fields"].size() == 2);
+  double total = 0.0;
+  for (const auto& f : j["fields"]) {
+    for (const char* key : {"field", "fitness", "time", "way", "coll", "wall", "reached"}) CHECK(f.contains(key));
+    // Eq. 5 with the default weights 1, 1, 1, 1.
+    CHECK(f["fitness"].get<double>() ==
+          Approx(f["time"].get<double>() + f["way"].get<double>() + f["coll"].get<double>() + f["wall"].get<double>()));
+    total += f["fitness"].get<double>();
+  }
+  CHECK(j["fields"][0]["field"] == "field01");
+  // Free space: SFCR reaches the target without touching anything.
+  CHECK(j["fields"][0]["reached"] == true);
+  CHECK(j["fields"][0]["coll"] == 0);
+  CHECK(j["fields"][0]["way"] == 0);
+  CHECK(j["fields"][0]["time"].get<double>() > 0.0);
+  CHECK(j["fields"][0]["time"].get<double>() < 1.0);
+  CHECK(j["total"].get<double>() == Approx(total).epsilon(1e-14));
+
+  // --weights scales the terms: only c1 = 2 gives twice the time term.
+  const auto w = run_tool(kExe, "sfcr " + field("field10") + " --json --weights 2,0,0,0", dir);
+  REQUIRE(w.status == 0);
+  const auto jw = nlohmann::json::parse(w.out);
+  CHECK(jw["fields"][0]["fitness"].get<double>() == 2.0 * jw["fields"][0]["time"].get<double>());
+  CHECK(jw["fields"][0]["time"] == j["fields"][1]["time"]);
+}
+
+TEST_CASE("the text table lists every field and the total and --experiment supplies fields and weights") {
+  const fs::path dir = fresh_dir("eval-table");
+  const fs::path experiment = fs::path(PSFC_SOURCE_DIR) / "experiments" / "bbc7.json";
+  const auto r = run_tool(kExe, "sfcr --experiment " + experiment.string(), dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* name : {"field04", "field05", "field06", "field09", "field10", "field11", "field14", "total"}) {
+    CHECK(r.out.find(name) != std::string::npos);
+  }
+  CHECK(r.out.find("field01") == std::string::npos);
+}
+
+TEST_CASE("--pictures writes two real PNGs per field of the expected size with a trajectory drawn") {
+  const fs::path dir = fresh_dir("eval-pictures");
+  const auto r = run_tool(kExe, "sfcr " + field("field06") + " --pictures " + (dir / "pics").string(), dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  struct Expect {
+    std::string file;
+    std::uint32_t width, height;
+  };
+  for (const Expect& e : {Expect{"field06-path.png", 860, 700}, Expect{"field06-weights.png", 960, 590}}) {
+    INFO(e.file);
+    const std::string png = slurp(dir / "pics" / e.file);
+    REQUIRE(png.size() > 24);
+    CHECK(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+    CHECK(png.substr(12, 4) == "IHDR");
+    CHECK(be32(png, 16) == e.width);
+    CHECK(be32(png, 20) == e.height);
+    // Decoded again, it is not blank: many pixels are neither white nor grey (the coloured
+    // trajectory or weight curves).
+    cairo_surface_t* s = cairo_image_surface_create_from_png((dir / "pics" / e.file).c_str());
+    REQUIRE(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    int coloured = 0;
+    for (int y = 0; y < cairo_image_surface_get_height(s); ++y) {
+      for (int x = 0; x < cairo_image_surface_get_width(s); ++x) {
+        const unsigned char* px = data + y * stride + 4 * x;  // B, G, R, X
+        const int spread = std::max({px[0], px[1], px[2]}) - std::min({px[0], px[1], px[2]});
+        if (spread > 60) ++coloured;
+      }
+    }
+    cairo_surface_destroy(s);
+    CHECK(coloured > 300);
+  }
+}
+
+TEST_CASE("bad input and misuse exit with status 2") {
+  const fs::path dir = fresh_dir("eval-bad");
+  write_text(dir / "bad-table.json", R"({"format": "psfc-rule-table", "version": 1, "t_norm": "max"})");
+  const auto bad_table = run_tool(kExe, (dir / "bad-table.json").string() + " " + field("field01"), dir);
+  CHECK(bad_table.status == 2);
+  CHECK(bad_table.err.find("bad-table.json") != std::string::npos);
+  CHECK(bad_table.err.find("/t_norm") != std::string::npos);
+  const auto no_fields = run_tool(kExe, "sfcr", dir);
+  CHECK(no_fields.status == 2);
+  CHECK(no_fields.err.find("usage: psfc-eval") != std::string::npos);
+  const auto bad_weights = run_tool(kExe, "sfcr " + field("field01") + " --weights 1,2", dir);
+  CHECK(bad_weights.status == 2);
+  CHECK(bad_weights.err.find("usage: psfc-eval") != std::string::npos);
+  const auto missing = run_tool(kExe, "nosuch.json " + field("field01"), dir);
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("nosuch.json") != std::string::npos);
+}

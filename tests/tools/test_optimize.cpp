@@ -1,0 +1,257 @@
+// psfc-optimize, run small through its command line: outputs, determinism, interruption and
+// resume, bad input, command-line misuse.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "psfc/cdb/controller.hpp"
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/eval/batch.hpp"
+#include "psfc/eval/field.hpp"
+#include "run_tool.hpp"
+
+namespace fs = std::filesystem;
+using psfc::test::fresh_dir;
+using psfc::test::run_tool;
+using psfc::test::slurp;
+using psfc::test::write_text;
+
+namespace {
+
+const fs::path kFields = fs::path(PSFC_SOURCE_DIR) / "experiments" / "fields";
+
+std::string field(const std::string& name) {
+  std::string quoted(1, '"');
+  quoted.append((kFields / name).replace_extension(".json").string());
+  quoted.push_back('"');
+  return quoted;
+}
+
+// A tiny single-bbc experiment: bbc7 on two fields, few particles and iterations.
+std::string tiny_experiment(int iterations = 6, const std::string& extra = "") {
+  std::string text = R"({"format": "psfc-experiment", "version": 1, "name": "tiny", "bbc": 7, "fields": [)";
+  text.append(field("field04")).append(", ").append(field("field10"));
+  text.append(R"(], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 8, "iterations": )");
+  text.append(std::to_string(iterations)).append(R"(}, "seed": 3, )").append(extra);
+  text.append(R"( "output": {"table": "tiny-table.json", "log": "tiny-log.csv"}})");
+  return text;
+}
+
+// Two stages (bbc4 then bbc7), judged on three fields.
+void write_staged(const fs::path& dir) {
+  write_text(dir / "s4.json", R"({"format": "psfc-experiment", "version": 1, "name": "s4", "bbc": 4,
+      "fields": [)" + field("field07") + R"(], "weights": {"c1": 1, "c2": 1, "c3": 5, "c4": 0},
+      "swarm": {"size": 6, "iterations": 4}, "seed": 1,
+      "output": {"table": "unused.json", "log": "unused.csv"}})");
+  write_text(dir / "s7.json", tiny_experiment(4));
+  write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged",
+      "stages": ["s4.json", "s7.json"], "seed": 11,
+      "evaluation": {"fields": [)" + field("field04") + ", " + field("field07") + ", " + field("field10") +
+                                        R"(], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}},
+      "output": {"table": "staged-table.json", "log": "staged-log.csv"}})");
+}
+
+std::string optimize(const fs::path& dir, const std::string& arguments) {
+  return "cd " + dir.string() + " && " + std::string(PSFC_OPTIMIZE_EXE) + " " + arguments;
+}
+
+// The table's text without the lines that hold wall time (the only non-deterministic values).
+std::string without_wall_time(const std::string& text) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start + 1);
+    if (line.find("\"wall_time_s\"") == std::string::npos) out += line;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+double field_total(const psfc::cdb::RuleTable& table, const std::vector<std::string>& names,
+                   const psfc::eval::Weights& w) {
+  std::vector<std::shared_ptr<const psfc::eval::World>> worlds;
+  for (const auto& n : names) worlds.push_back(std::make_shared<const psfc::eval::World>(psfc::eval::load_world(kFields / (n + ".json"))));
+  const auto scores = psfc::eval::evaluate_table(worlds, psfc::cdb::Controller(table), w);
+  double total = 0.0;
+  for (const auto& s : scores) total += s.terms.total;
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("a tiny run writes a rule table and a log that parse and agree with a re-evaluation") {
+  const fs::path dir = fresh_dir("optimize-tiny");
+  write_text(dir / "tiny.json", tiny_experiment());
+  const auto r = run_tool(optimize(dir, "tiny.json --threads 2"), "", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  // The summary names the rules as a person reads them.
+  CHECK(r.out.find("THEN obs") != std::string::npos);
+  CHECK(r.out.find("THEN goal") != std::string::npos);
+
+  const psfc::cdb::RuleTable table = psfc::cdb::load_rule_table(dir / "tiny-table.json");
+  const auto& p = table.provenance;
+  REQUIRE(p.contains("fitness"));
+  CHECK(p["tool"] == "psfc-optimize");
+  CHECK(p["seed"] == 3);
+  CHECK(p["experiment_hash"].get<std::string>().rfind("sha256:", 0) == 0);
+  CHECK(p["evaluations"].get<int>() > 0);
+  CHECK(p["evaluations"].get<int>() <= 8 * 6);
+  // The recorded fitness is what the table scores on the experiment's fields.
+  const psfc::eval::Weights w{1, 1, 2, 2};
+  CHECK(field_total(table, {"field04", "field10"}, w) == p["fitness"].get<double>());
+  // SFCR seeds the swarm, so the result is never worse than SFCR on the training fields.
+  CHECK(p["fitness"].get<double>() <= field_total(psfc::cdb::sfcr(), {"field04", "field10"}, w));
+  // Only bbc7 changed.
+  for (int b = 0; b < 7; ++b) CHECK(table.bbcs[static_cast<std::size_t>(b)] == psfc::cdb::sfcr().bbcs[static_cast<std::size_t>(b)]);
+
+  const std::string log = slurp(dir / "tiny-log.csv");
+  std::vector<std::string> lines;
+  for (std::size_t start = 0, end; (end = log.find('\n', start)) != std::string::npos; start = end + 1) {
+    lines.push_back(log.substr(start, end - start));
+  }
+  REQUIRE(lines.size() == 7);  // header + 6 iterations
+  CHECK(lines[0] == "stage,bbc,iteration,evaluations,cache_hits,best,mean,diversity,inertia");
+  CHECK(lines[6].rfind("0,7,6,", 0) == 0);
+  // The log's last best is the table's objective (no penalty: the result is never worse).
+  std::vector<std::string> cells;
+  std::stringstream row(lines[6]);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  REQUIRE(cells.size() == 9);
+  CHECK(std::stod(cells[5]) == p["stages"][0]["objective"].get<double>());
+}
+
+TEST_CASE("the same seed gives the same table and log with 1 and 2 threads") {
+  const fs::path dir = fresh_dir("optimize-threads");
+  write_text(dir / "tiny.json", tiny_experiment());
+  REQUIRE(run_tool(optimize(dir, "tiny.json -q --threads 1 --output t1.json --log l1.csv"), "", dir).status == 0);
+  REQUIRE(run_tool(optimize(dir, "tiny.json -q --threads 2 --output t2.json --log l2.csv"), "", dir).status == 0);
+  CHECK(slurp(dir / "l1.csv") == slurp(dir / "l2.csv"));
+  CHECK(without_wall_time(slurp(dir / "t1.json")) == without_wall_time(slurp(dir / "t2.json")));
+  // A different seed searches differently (the log differs).
+  REQUIRE(run_tool(optimize(dir, "tiny.json -q --seed 99 --output t3.json --log l3.csv"), "", dir).status == 0);
+  CHECK(slurp(dir / "l1.csv") != slurp(dir / "l3.csv"));
+}
+
+TEST_CASE("SIGINT or SIGTERM writes a checkpoint and resuming ends with the same bytes as an uninterrupted run") {
+  const fs::path dir = fresh_dir("optimize-resume");
+  write_text(dir / "tiny.json", tiny_experiment(10));
+  REQUIRE(run_tool(optimize(dir, "tiny.json -q --output full.json --log full.csv"), "", dir).status == 0);
+
+  for (const std::string signal : {"INT", "TERM"}) {
+    INFO("SIG" << signal);
+    fs::remove(dir / "part.json.checkpoint.json");
+    const auto stopped = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv"), "", dir,
+                                  "PSFC_TEST_INTERRUPT_AFTER=4 PSFC_TEST_INTERRUPT_SIGNAL=" + signal + " ");
+    INFO(stopped.err);
+    CHECK(stopped.status == (signal == "INT" ? 130 : 143));
+    CHECK(stopped.err.find("--resume") != std::string::npos);
+    REQUIRE(fs::exists(dir / "part.json.checkpoint.json"));
+    CHECK_FALSE(fs::exists(dir / "part.json"));
+    CHECK_FALSE(fs::exists(dir / "part.csv"));
+    const auto resumed = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
+    INFO(resumed.err);
+    REQUIRE(resumed.status == 0);
+    CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
+    CHECK(without_wall_time(slurp(dir / "part.json")) == without_wall_time(slurp(dir / "full.json")));
+    fs::remove(dir / "part.json");
+    fs::remove(dir / "part.csv");
+  }
+}
+
+TEST_CASE("a staged experiment resumes mid-stage and between stages to the same bytes") {
+  const fs::path dir = fresh_dir("optimize-staged");
+  write_staged(dir);
+  const auto full = run_tool(optimize(dir, "staged.json -q --output full.json --log full.csv"), "", dir);
+  INFO(full.err);
+  REQUIRE(full.status == 0);
+  const psfc::cdb::RuleTable table = psfc::cdb::load_rule_table(dir / "full.json");
+  REQUIRE(table.provenance["stages"].size() == 2);
+  CHECK(table.provenance["stages"][0]["bbc"] == 4);
+  CHECK(table.provenance["stages"][0]["seed"] == 11);
+  CHECK(table.provenance["stages"][1]["seed"] == 12);
+  // The recorded fitness is the table on the evaluation fields with the evaluation weights.
+  CHECK(field_total(table, {"field04", "field07", "field10"}, {1, 1, 1, 1}) == table.provenance["fitness"].get<double>());
+
+  for (const int after : {2, 4, 6}) {  // in stage 1, at its end, in stage 2
+    INFO("interrupted after " << after << " iterations");
+    const std::string part = "part" + std::to_string(after);
+    const auto stopped = run_tool(optimize(dir, "staged.json -q --output " + part + ".json --log " + part + ".csv"), "",
+                                  dir, "PSFC_TEST_INTERRUPT_AFTER=" + std::to_string(after) + " ");
+    CHECK(stopped.status == 130);
+    const auto resumed = run_tool(optimize(dir, "staged.json -q --output " + part + ".json --log " + part +
+                                                    ".csv --resume " + part + ".json.checkpoint.json"),
+                                  "", dir);
+    INFO(resumed.err);
+    REQUIRE(resumed.status == 0);
+    CHECK(slurp(dir / (part + ".csv")) == slurp(dir / "full.csv"));
+    CHECK(without_wall_time(slurp(dir / (part + ".json"))) == without_wall_time(slurp(dir / "full.json")));
+  }
+}
+
+TEST_CASE("a checkpoint of another experiment or seed is refused") {
+  const fs::path dir = fresh_dir("optimize-mismatch");
+  write_text(dir / "tiny.json", tiny_experiment());
+  const auto stopped = run_tool(optimize(dir, "tiny.json -q"), "", dir, "PSFC_TEST_INTERRUPT_AFTER=2 ");
+  REQUIRE(stopped.status == 130);
+  const auto other = run_tool(optimize(dir, "tiny.json -q --seed 5 --resume tiny-table.json.checkpoint.json"), "", dir);
+  CHECK(other.status == 2);
+  CHECK(other.err.find("another experiment") != std::string::npos);
+  CHECK(other.err.find("/experiment_hash") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "tiny-table.json"));
+}
+
+TEST_CASE("a bad experiment exits with status 2 and one line naming file and JSON path and writes nothing") {
+  const fs::path dir = fresh_dir("optimize-bad");
+  struct Case {
+    std::string text;
+    std::string path;  // expected JSON path in the message
+  };
+  const std::vector<Case> cases = {
+      {tiny_experiment(6, R"("sonar_noise": 0.1,)"), "sonar_noise"},
+      {tiny_experiment(0), "/swarm/iterations"},
+      {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 9, "fields": [], "weights": {}, "output": {"table": "a.json", "log": "a.csv"}})", "/bbc"},
+      {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 7, "fields": ["nosuch.json"], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "output": {"table": "a.json", "log": "a.csv"}})", "/fields/0"},
+      {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 7, "fields": [)" + field("field04") + R"(], "weights": {"c1": 1, "c2": 1, "c3": -1, "c4": 1}, "output": {"table": "a.json", "log": "a.csv"}})", "/weights/c3"},
+      {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 7, "fields": [)" + field("field04") + R"(], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"topology": "star"}, "output": {"table": "a.json", "log": "a.csv"}})", "/swarm/topology"},
+      {"{\"format\": \"psfc-experiment\", ", "bad.json"},
+  };
+  for (const auto& c : cases) {
+    write_text(dir / "bad.json", c.text);
+    const auto r = run_tool(optimize(dir, "bad.json --output out.json --log out.csv"), "", dir);
+    INFO(c.text << "\n-> " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("bad.json") != std::string::npos);
+    CHECK(r.err.find(c.path) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(dir / "out.json"));
+    CHECK_FALSE(fs::exists(dir / "out.csv"));
+    CHECK_FALSE(fs::exists(dir / "a.json"));
+  }
+}
+
+TEST_CASE("command-line misuse exits with status 2 and a usage line while --help and --version exit 0") {
+  const fs::path dir = fresh_dir("optimize-cli");
+  write_text(dir / "tiny.json", tiny_experiment());
+  for (const std::string bad : {"", "tiny.json --threads many", "tiny.json --bogus", "nosuch.json", "tiny.json --seed -1"}) {
+    const auto r = run_tool(optimize(dir, bad), "", dir);
+    INFO("'" << bad << "': " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("usage: psfc-optimize") != std::string::npos);
+  }
+  const auto help = run_tool(optimize(dir, "--help"), "", dir);
+  CHECK(help.status == 0);
+  CHECK(help.out.find("--resume") != std::string::npos);
+  const auto version = run_tool(optimize(dir, "--version"), "", dir);
+  CHECK(version.status == 0);
+  CHECK(version.out.find("psfc-optimize") != std::string::npos);
+}
