@@ -15,6 +15,7 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/field.hpp"
+#include "psfc/eval/experiment.hpp"
 #include "run_tool.hpp"
 
 namespace fs = std::filesystem;
@@ -254,4 +255,26 @@ TEST_CASE("command-line misuse exits with status 2 and a usage line while --help
   const auto version = run_tool(optimize(dir, "--version"), "", dir);
   CHECK(version.status == 0);
   CHECK(version.out.find("psfc-optimize") != std::string::npos);
+}
+
+TEST_CASE("the experiment hash covers the fields' contents and the seed but not layout or threads") {
+  const fs::path dir = fresh_dir("optimize-hash");
+  fs::copy_file(kFields / "field04.json", dir / "f.json");
+  const std::string text = R"({"format": "psfc-experiment", "version": 1, "name": "h", "bbc": 3, "fields": ["f.json"],
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "output": {"table": "t.json", "log": "l.csv"}})";
+  write_text(dir / "a.json", text);
+  const std::string a = psfc::eval::load_experiment(dir / "a.json").hash;
+  // The same content laid out differently, with another thread count: the same hash.
+  const auto reformatted = nlohmann::json::parse(text);
+  auto with_threads = reformatted;
+  with_threads["threads"] = 1;
+  write_text(dir / "b.json", with_threads.dump(4));
+  CHECK(psfc::eval::load_experiment(dir / "b.json").hash == a);
+  // Another seed: another hash, also through the override.
+  CHECK(psfc::eval::load_experiment(dir / "a.json", {.seed = 5, .threads = {}}).hash != a);
+  // A field moved by a centimetre: another hash, though the experiment file is unchanged.
+  auto field_json = nlohmann::json::parse(slurp(dir / "f.json"));
+  field_json["targets"][0][0] = field_json["targets"][0][0].get<double>() + 0.01;
+  write_text(dir / "f.json", field_json.dump(2));
+  CHECK(psfc::eval::load_experiment(dir / "a.json").hash != a);
 }
