@@ -29,7 +29,7 @@ std::uint32_t be32(const std::string& s, std::size_t at) {
 }
 }  // namespace
 
-TEST_CASE("--json prints one object with a fields list and the total") {
+TEST_CASE("json output is one object with a fields list and the total") {
   const fs::path dir = fresh_dir("eval-json");
   const auto r = run_tool(kExe, "sfcr " + field("field01") + " " + field("field10") + " --json", dir);
   INFO(r.err);
@@ -73,7 +73,7 @@ TEST_CASE("the text table lists every field and the total and --experiment suppl
   CHECK(r.out.find("field01") == std::string::npos);
 }
 
-TEST_CASE("--pictures writes two real PNGs per field of the expected size with a trajectory drawn") {
+TEST_CASE("pictures: psfc-eval writes two real PNGs per field of the expected size with a trajectory drawn") {
   const fs::path dir = fresh_dir("eval-pictures");
   const auto r = run_tool(kExe, "sfcr " + field("field06") + " --pictures " + (dir / "pics").string(), dir);
   INFO(r.err);
