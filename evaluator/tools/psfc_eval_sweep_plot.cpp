@@ -1,7 +1,9 @@
 // psfc-sweep-plot SWEEP.csv OUT.png: how each weight c1..c4 moves the four terms of eq. 5.
 // One panel per weight: for each value of that weight in the grid, the mean over the other
-// weights' values of each term (time, way, coll, wall) of the optimised table, normalised by
-// the term's largest mean so the four share one axis. Written for scripts/sweep.
+// weights' values of each term (time, way, coll, wall) of the optimised table, scaled to the
+// term's range over the whole sweep (bottom = its lowest mean, top = its highest; the legend
+// gives the range) so the four share one axis and show which way each weight pushes them.
+// Written for scripts/sweep.
 //
 // The CSV needs the columns c1, c2, c3, c4, time, way, coll, wall (any order, more allowed).
 
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -100,12 +103,19 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
       m[4] += 1;
     }
   }
-  std::array<double, 4> top{};
+  std::array<double, 4> low{}, top{};
+  low.fill(std::numeric_limits<double>::infinity());
+  top.fill(-std::numeric_limits<double>::infinity());
   for (const auto& panel : means) {
     for (const auto& [value, m] : panel) {
-      for (std::size_t t = 0; t < 4; ++t) top[t] = std::max(top[t], m[t] / m[4]);
+      for (std::size_t t = 0; t < 4; ++t) {
+        low[t] = std::min(low[t], m[t] / m[4]);
+        top[t] = std::max(top[t], m[t] / m[4]);
+      }
     }
   }
+  // A term that never changes is drawn at mid height.
+  auto scaled = [&](std::size_t t, double mean) { return top[t] > low[t] ? (mean - low[t]) / (top[t] - low[t]) : 0.5; };
   const double pw = 240, ph = 220, py = 60;
   for (std::size_t w = 0; w < 4; ++w) {
     const double px = 50 + static_cast<double>(w) * (pw + 25);
@@ -132,14 +142,14 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
       cairo_set_line_width(cr, 2.5);
       bool first = true;
       for (const auto& [value, m] : panel) {
-        const double y = py + ph - 10 - (ph - 20) * (top[t] > 0 ? m[t] / m[4] / top[t] : 0.0);
+        const double y = py + ph - 10 - (ph - 20) * scaled(t, m[t] / m[4]);
         if (first) cairo_move_to(cr, x_of(value), y);
         else cairo_line_to(cr, x_of(value), y);
         first = false;
       }
       cairo_stroke(cr);
       for (const auto& [value, m] : panel) {
-        const double y = py + ph - 10 - (ph - 20) * (top[t] > 0 ? m[t] / m[4] / top[t] : 0.0);
+        const double y = py + ph - 10 - (ph - 20) * scaled(t, m[t] / m[4]);
         cairo_arc(cr, x_of(value), y, 3.5, 0, 2 * M_PI);
         cairo_fill(cr);
       }
@@ -153,11 +163,16 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     char label[64];
-    std::snprintf(label, sizeof label, "%s (1 = %.4g)", kTerms[t], top[t]);
+    std::snprintf(label, sizeof label, "%s %.4g .. %.4g", kTerms[t], low[t], top[t]);
     text(cr, lx + 22, height - 15, label, 11);
-    lx += 200;
+    lx += 190;
   }
-  text(cr, lx + 10, height - 15, "mean over the other weights' grid values", 11);
+  text(cr, 30, 48, "each term: its mean over the other weights' grid values, scaled to its range over the sweep (legend)", 11);
+  cairo_save(cr);
+  cairo_translate(cr, 30, py + ph / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, "low  \u2192  high", 11, false, true);
+  cairo_restore(cr);
   cairo_destroy(cr);
   cairo_surface_flush(surface);
   const cairo_status_t status = cairo_surface_write_to_png(surface, png.c_str());
