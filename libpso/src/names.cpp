@@ -8,6 +8,7 @@ std::string_view to_string(VelocityRule rule) noexcept {
     case VelocityRule::inertia: return "inertia";
     case VelocityRule::constriction: return "constriction";
     case VelocityRule::spso2011: return "spso2011";
+    case VelocityRule::comprehensive_learning: return "comprehensive_learning";
   }
   return "?";
 }

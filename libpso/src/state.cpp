@@ -124,6 +124,7 @@ nlohmann::json Swarm::state_json() const {
   s["random"] = {{"words", json(words)},
                  {"has_spare_normal", random_.state().has_spare_normal},
                  {"spare_normal", number(random_.state().spare_normal)}};
+  s["coefficient_random"] = {{"words", json(coefficient_words_)}};
   s["positions"] = matrix(positions_);
   s["velocities"] = matrix(velocities_);
   s["personal_best_positions"] = matrix(personal_best_);
@@ -138,6 +139,14 @@ nlohmann::json Swarm::state_json() const {
     links.push_back(std::move(list));
   }
   s["links"] = std::move(links);
+  if (!exemplar_.empty()) {  // comprehensive_learning
+    json exemplars = json::array();  // exemplars[i][d]: whose personal best dimension d of i learns from
+    for (std::size_t i = 0; i < size_; ++i)
+      exemplars.push_back(std::vector<std::uint32_t>(exemplar_.begin() + static_cast<std::ptrdiff_t>(i * dimension_),
+                                                     exemplar_.begin() + static_cast<std::ptrdiff_t>((i + 1) * dimension_)));
+    s["exemplars"] = std::move(exemplars);
+    s["learning_stall"] = learning_stall_;
+  }
   json cache = json::array();
   for (const auto& [key, fitness] : cache_) cache.push_back({{"position", key}, {"fitness", number(fitness)}});
   s["cache"] = std::move(cache);
@@ -189,6 +198,17 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
   rs.spare_normal = read_number(member(random, "/random", "spare_normal"), "/random/spare_normal");
   swarm.random_ = Random(rs);
 
+  const json& lanes = member(s, "", "coefficient_random");
+  const json& lane_words = read_array(member(lanes, "/coefficient_random", "words"), "/coefficient_random/words",
+                                      swarm.coefficient_words_.size());
+  for (std::size_t k = 0; k < swarm.coefficient_words_.size(); ++k)
+    swarm.coefficient_words_[k] = read_count(lane_words[k], "/coefficient_random/words/" + std::to_string(k));
+  for (std::size_t lane = 0; lane < 2; ++lane) {
+    const auto* w = swarm.coefficient_words_.data() + 4 * lane;
+    if ((w[0] | w[1] | w[2] | w[3]) == 0)
+      throw StateError("/coefficient_random/words", "expected no lane (words 4k to 4k + 3) all zero");
+  }
+
   read_matrix(member(s, "", "positions"), "/positions", swarm.positions_);
   read_matrix(member(s, "", "velocities"), "/velocities", swarm.velocities_);
   read_matrix(member(s, "", "personal_best_positions"), "/personal_best_positions", swarm.personal_best_);
@@ -220,6 +240,23 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
       if (i >= swarm.size_) throw StateError(p, "expected a particle index below " + std::to_string(swarm.size_));
       swarm.links_[j * swarm.link_capacity_ + swarm.link_count_[j]++] = i;
     }
+  }
+
+  if (!swarm.exemplar_.empty()) {  // comprehensive_learning
+    const json& exemplars = read_array(member(s, "", "exemplars"), "/exemplars", swarm.size_);
+    for (std::size_t i = 0; i < swarm.size_; ++i) {
+      const std::string path = "/exemplars/" + std::to_string(i);
+      const json& row = read_array(exemplars[i], path, swarm.dimension_);
+      for (std::size_t d = 0; d < swarm.dimension_; ++d) {
+        const std::string p = path + "/" + std::to_string(d);
+        const auto e = read_count(row[d], p);
+        if (e >= swarm.size_) throw StateError(p, "expected a particle index below " + std::to_string(swarm.size_));
+        swarm.exemplar_[i * swarm.dimension_ + d] = static_cast<std::uint32_t>(e);
+      }
+    }
+    const json& stall = read_array(member(s, "", "learning_stall"), "/learning_stall", swarm.size_);
+    for (std::size_t i = 0; i < swarm.size_; ++i)
+      swarm.learning_stall_[i] = read_count(stall[i], "/learning_stall/" + std::to_string(i));
   }
 
   const json& cache = member(s, "", "cache");

@@ -1,7 +1,11 @@
 #include "psfc/pso/swarm.hpp"
 
+#include "lane_random.hpp"
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -16,12 +20,14 @@ constexpr double kNegligibleVelocity = 1e-280;
 constexpr double kConstrictionChi = 0.7298;  // Clerc & Kennedy 2002, SPEC §5
 const double kSpsoInertia = 1.0 / (2.0 * std::numbers::ln2);  // SPSO-2011, SPEC §5
 const double kSpsoAcceleration = 0.5 + std::numbers::ln2;      // SPSO-2011, SPEC §5
+constexpr double kClpsoAcceleration = 1.49445;  // Liang et al. 2006, CLPSO's c
 
 void check_options(const Problem& problem, const Options& o) {
   const auto bad = [](const std::string& what) {
     throw std::invalid_argument("pso::Options: " + what);
   };
   if (o.swarm_size < 1) bad("swarm_size must be at least 1");
+  if (o.swarm_size > std::numeric_limits<std::uint32_t>::max()) bad("swarm_size must be below 2^32");
   if (o.topology == Topology::adaptive_random && o.informants < 1)
     bad("informants must be at least 1 for the adaptive random topology");
   if (!std::isfinite(o.inertia_start) || !std::isfinite(o.inertia_end) || !std::isfinite(o.sigmoid_n))
@@ -29,6 +35,12 @@ void check_options(const Problem& problem, const Options& o) {
   if ((o.cognitive && !std::isfinite(*o.cognitive)) || (o.social && !std::isfinite(*o.social)))
     bad("cognitive and social must be finite");
   if (std::isnan(o.velocity_clamp)) bad("velocity_clamp must be a number");
+  if (o.velocity == VelocityRule::comprehensive_learning) {
+    if (o.refresh_gap < 1) bad("refresh_gap must be at least 1");
+    if (!(o.learning_probability_min >= 0.0 && o.learning_probability_min <= 1.0) ||
+        !(o.learning_probability_max >= 0.0 && o.learning_probability_max <= 1.0))
+      bad("learning_probability_min and learning_probability_max must be in [0, 1]");
+  }
   if (std::isnan(o.stopping.target_fitness)) bad("stopping.target_fitness must not be NaN");
   if (!(o.stopping.wall_time_s >= 0.0)) bad("stopping.wall_time_s must be >= 0");
   if (o.initial_positions.size() > o.swarm_size)
@@ -56,6 +68,60 @@ void check_options(const Problem& problem, const Options& o) {
 // decoded value never leaves [lower, upper].
 double decode_integer(double x, double lower, double upper) noexcept {
   return std::clamp(std::floor(x + 0.5), lower, upper);
+}
+
+// The velocity clamped to ±limit, written as selects so that the loops using it vectorise. A
+// converged swarm's velocities decay geometrically into subnormal numbers, whose arithmetic is
+// ~100 times slower on x86; such a velocity moves no coordinate of a real box, so it is set to
+// zero (deterministically, unlike a flush-to-zero CPU mode).
+inline double limited_velocity(double v, double limit) noexcept {
+  v = v > limit ? limit : v;
+  v = v < -limit ? -limit : v;
+  return std::abs(v) < kNegligibleVelocity ? 0.0 : v;  // one test: a sign-dependent one mispredicts
+}
+
+// The same, two coordinates at a time (each lane the scalar arithmetic above).
+inline detail::F64x2 limited_velocity(detail::F64x2 v, detail::F64x2 limit) noexcept {
+  v = v > limit ? limit : v;
+  v = v < -limit ? -limit : v;
+  const detail::U64x2 magnitude = std::bit_cast<detail::U64x2>(v) & 0x7fffffffffffffffULL;
+  const detail::F64x2 tiny = {kNegligibleVelocity, kNegligibleVelocity};
+  return std::bit_cast<detail::F64x2>(magnitude) < tiny ? detail::F64x2{0.0, 0.0} : v;
+}
+
+inline detail::F64x2 load2(const double* p) noexcept {
+  detail::F64x2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store2(double* p, detail::F64x2 v) noexcept { std::memcpy(p, &v, sizeof v); }
+
+// Moves one coordinate by the clamped velocity `vd` and applies the bound handling; returns true
+// when the coordinate left [lo, hi] under BoundHandling::random, for the caller to redraw (the
+// generator stays out of this function so that it can live in registers).
+inline bool place_coordinate(double& x, double& v, double vd, double lo, double hi, double limit,
+                             BoundHandling bounds) noexcept {
+  vd = limited_velocity(vd, limit);
+  double xd = x + vd;
+  if (xd < lo || xd > hi) [[unlikely]] {
+    switch (bounds) {
+      case BoundHandling::absorb:
+        xd = std::clamp(xd, lo, hi);
+        vd = 0.0;
+        break;
+      case BoundHandling::reflect:
+        xd = xd < lo ? lo + (lo - xd) : hi - (xd - hi);
+        xd = std::clamp(xd, lo, hi);  // a step longer than the range cannot reflect back in
+        vd = -vd;
+        break;
+      case BoundHandling::random:
+        return true;
+    }
+  }
+  v = vd;
+  x = xd;
+  return false;
 }
 
 }  // namespace
@@ -97,6 +163,10 @@ Swarm::Swarm(Problem problem, Options options)
       cognitive_ = options_.cognitive.value_or(kSpsoAcceleration);
       social_ = options_.social.value_or(kSpsoAcceleration);
       break;
+    case VelocityRule::comprehensive_learning:
+      cognitive_ = options_.cognitive.value_or(kClpsoAcceleration);
+      social_ = options_.social.value_or(kClpsoAcceleration);
+      break;
   }
 
   // K of the inertia schedules: the iteration limit, else ceil(budget / swarm size).
@@ -125,12 +195,33 @@ Swarm::Swarm(Problem problem, Options options)
   local_best_.assign(size_, 0);
   centroid_.resize(dimension_);
   direction_.resize(dimension_);
-  random_cognitive_.resize(dimension_);
-  random_social_.resize(dimension_);
   best_.position = Eigen::VectorXd::Zero(dimension_);
   best_.fitness = kInf;
   best_internal_ = Eigen::VectorXd::Zero(dimension_);
   if (inertia_horizon_ > 0) records_.reserve(inertia_horizon_ + 1);  // no growth inside a run
+  if (options_.velocity == VelocityRule::comprehensive_learning) {
+    exemplar_.resize(size_ * dimension_);
+    for (std::size_t i = 0; i < size_; ++i)  // own personal best until the first move draws
+      std::fill_n(exemplar_.begin() + static_cast<std::ptrdiff_t>(i * dimension_), dimension_,
+                  static_cast<std::uint32_t>(i));
+    learning_stall_.assign(size_, 0);
+    // CLPSO's learning probability: low for the first particles (mostly their own best), high for
+    // the last (mostly others'), so the swarm holds both kinds of learners.
+    learning_probability_.resize(size_);
+    const double pmin = options_.learning_probability_min, pmax = options_.learning_probability_max;
+    for (std::size_t i = 0; i < size_; ++i) {
+      const double t = size_ > 1 ? static_cast<double>(i) / static_cast<double>(size_ - 1) : 0.0;
+      learning_probability_[i] = pmin + (pmax - pmin) * std::expm1(10.0 * t) / std::expm1(10.0);
+    }
+  }
+
+  // The coefficient lanes are seeded from the main generator first (a zero lane would stay zero;
+  // for a 256-bit random state that has probability 2^-256, but it costs one test).
+  for (auto& word : coefficient_words_) word = random_.next();
+  for (std::size_t lane = 0; lane < 2; ++lane)
+    if ((coefficient_words_[4 * lane] | coefficient_words_[4 * lane + 1] | coefficient_words_[4 * lane + 2] |
+         coefficient_words_[4 * lane + 3]) == 0)
+      coefficient_words_[4 * lane] = 1;
 
   // Initial positions: injected ones first, then uniform in the box; then the velocities (a
   // fixed drawing order keeps the seed meaningful).
@@ -263,6 +354,42 @@ void Swarm::compute_local_bests() {
   }
 }
 
+void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
+  // CLPSO (Liang et al. 2006): each dimension learns, with probability Pc_i, from the better
+  // personal best of two other particles drawn at random (a tournament), else from i's own; at
+  // least one dimension learns from another particle.
+  std::uint32_t* exemplar = exemplar_.data() + i * dimension_;
+  const auto own = static_cast<std::uint32_t>(i);
+  if (size_ < 2) {
+    std::fill_n(exemplar, dimension_, own);
+    return;
+  }
+  const auto other = [&]() -> std::size_t {
+    const auto j = static_cast<std::size_t>(random.below(size_ - 1));
+    return j >= i ? j + 1 : j;
+  };
+  const auto tournament = [&]() -> std::uint32_t {
+    const std::size_t a = other(), b = other();
+    return static_cast<std::uint32_t>(personal_best_fitness_(static_cast<Eigen::Index>(b)) <
+                                              personal_best_fitness_(static_cast<Eigen::Index>(a))
+                                          ? b
+                                          : a);
+  };
+  bool learns_from_others = false;
+  const double pc = learning_probability_[i];
+  double u1 = 0.0, u2 = 0.0;  // the halves of one draw serve two dimensions
+  for (std::size_t d = 0; d < dimension_; ++d) {
+    if (d % 2 == 0) random.uniform_pair(u1, u2);
+    if ((d % 2 == 0 ? u1 : u2) < pc) {
+      exemplar[d] = tournament();
+      learns_from_others = true;
+    } else {
+      exemplar[d] = own;
+    }
+  }
+  if (!learns_from_others) exemplar[random.below(dimension_)] = tournament();
+}
+
 void Swarm::move_particles() {
   compute_local_bests();
   const std::size_t k = iteration_ - 2;  // moves done before this one (the first move is k = 0)
@@ -271,6 +398,14 @@ void Swarm::move_particles() {
     case VelocityRule::inertia: w = inertia_weight(k); break;
     case VelocityRule::constriction: w = kConstrictionChi; break;
     case VelocityRule::spso2011: w = kSpsoInertia; break;
+    case VelocityRule::comprehensive_learning: {
+      // CLPSO's linear 0.9 → 0.4 over the horizon; no horizon: the constriction factor, stable.
+      const double ws = options_.inertia_start, we = options_.inertia_end;
+      w = inertia_horizon_ > 0
+              ? ws - (ws - we) * std::min(1.0, static_cast<double>(k) / static_cast<double>(inertia_horizon_))
+              : kConstrictionChi;
+      break;
+    }
   }
   last_inertia_ = w;
   const double c1 = cognitive_, c2 = social_;
@@ -280,31 +415,81 @@ void Swarm::move_particles() {
   const double* upper = upper_.data();
   const double* range = range_.data();
   const double* limit = velocity_limit_.data();
+  const double* personal_best = personal_best_.data();  // row-major: particle j, dimension d at j·D + d
   double* offset = centroid_.data();  // scratch: G − x of SPSO-2011
   double* direction = direction_.data();
-  double* r1 = random_cognitive_.data();
-  double* r2 = random_social_.data();
+  const BoundHandling bounds = options_.bounds;
   // A local copy keeps the generator state in registers (stores through the double pointers
   // below cannot alias it, but the compiler cannot see that for a member).
   Random random = random_;
+  detail::LaneRandom lanes(coefficient_words_);
+  double* decoded = decoded_.data();
   for (std::size_t i = 0; i < size_; ++i) {
     const std::size_t l = local_best_[i];
     double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
     double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
     const double* p = personal_best_.row(static_cast<Eigen::Index>(i)).data();
     const double* g = personal_best_.row(static_cast<Eigen::Index>(l)).data();
+    // Each coordinate is drawn, updated, clamped and moved in one pass, in registers: staging
+    // the draws or velocities in arrays and re-reading them as vectors stalls on store
+    // forwarding, which measured slower than this scalar loop (the generator's serial chain
+    // sets its pace, the arithmetic overlaps it).
+    // True when coordinate d left the box under BoundHandling::random: the caller redraws it.
+    const auto place = [x, v, lower, upper, limit, bounds](std::size_t d, double vd) {
+      return place_coordinate(x[d], v[d], vd, lower[d], upper[d], limit[d], bounds);
+    };
+    const auto redraw = [x, v, lower, upper](Random& generator, std::size_t d) {
+      x[d] = generator.uniform(lower[d], upper[d]);
+      v[d] = 0.0;
+    };
     switch (options_.velocity) {
       case VelocityRule::inertia:
-        // Draws first (a serial chain), then arithmetic the compiler can vectorise.
-        random.fill_uniform_pairs(r1, r2, n_dim);
-        for (std::size_t d = 0; d < n_dim; ++d)
-          v[d] = w * v[d] + c1 * r1[d] * (p[d] - x[d]) + c2 * r2[d] * (g[d] - x[d]);
-        break;
       case VelocityRule::constriction:
-        random.fill_uniform_pairs(r1, r2, n_dim);
-        for (std::size_t d = 0; d < n_dim; ++d)
-          v[d] = w * (v[d] + c1 * r1[d] * (p[d] - x[d]) + c2 * r2[d] * (g[d] - x[d]));
+      case VelocityRule::comprehensive_learning: {
+        const bool learning = options_.velocity == VelocityRule::comprehensive_learning;
+        const bool constricted = options_.velocity == VelocityRule::constriction;
+        if (learning && (iteration_ == 2 || learning_stall_[i] >= options_.refresh_gap)) {
+          // New exemplars in the first move and after refresh_gap iterations without a better
+          // personal best (CLPSO's refreshing gap m).
+          draw_exemplars(i, random);
+          learning_stall_[i] = 0;
+        }
+        const std::uint32_t* exemplar = learning ? exemplar_.data() + i * n_dim : nullptr;
+        // The attractor a_d: the own personal best, or for CLPSO the exemplar's (SPEC §5; Liang
+        // et al. 2006). inertia and CLPSO: v = w·v + c1·r1·(a − x) + c2·r2·(l − x);
+        // constriction: v = χ·(v + c1·r1·(a − x) + c2·r2·(l − x)). Two coordinates at a time,
+        // r1 and r2 the halves of one two-lane draw.
+        const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d] * n_dim + d] : p[d]; };
+        const detail::F64x2 wv = {w, w}, c1v = {c1, c1}, c2v = {c2, c2};
+        std::size_t d = 0;
+        for (; d + 2 <= n_dim; d += 2) {
+          const detail::U64x2 bits = lanes.next();
+          const detail::F64x2 r1 = detail::LaneRandom::high_uniform(bits), r2 = detail::LaneRandom::low_uniform(bits);
+          const detail::F64x2 xv = load2(x + d), vv = load2(v + d), gv = load2(g + d);
+          const detail::F64x2 av = {attractor(d), attractor(d + 1)};
+          const detail::F64x2 raw = constricted ? wv * (vv + c1v * r1 * (av - xv) + c2v * r2 * (gv - xv))
+                                                : wv * vv + c1v * r1 * (av - xv) + c2v * r2 * (gv - xv);
+          const detail::F64x2 vd = limited_velocity(raw, load2(limit + d));
+          const detail::F64x2 xd = xv + vd;
+          const detail::I64x2 outside = (xd < load2(lower + d)) | (xd > load2(upper + d));
+          if ((outside[0] | outside[1]) == 0) [[likely]] {
+            store2(v + d, vd);
+            store2(x + d, xd);
+          } else {
+            for (std::size_t lane = 0; lane < 2; ++lane)  // in order: random redraws stay fixed
+              if (place(d + lane, raw[lane])) [[unlikely]] redraw(random, d + lane);
+          }
+        }
+        if (d < n_dim) {  // odd dimension: the first lane of one more draw
+          const detail::U64x2 bits = lanes.next();
+          const double r1 = detail::LaneRandom::high_uniform(bits)[0], r2 = detail::LaneRandom::low_uniform(bits)[0];
+          const double a = attractor(d);
+          const double raw = constricted ? w * (v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]))
+                                         : w * v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]);
+          if (place(d, raw)) [[unlikely]] redraw(random, d);
+        }
         break;
+      }
       case VelocityRule::spso2011: {
         // Centre G and radius |G − x| in range-scaled coordinates.
         double radius_sq = 0.0, dir_sq = 0.0;
@@ -322,44 +507,21 @@ void Swarm::move_particles() {
         // 10-D sphere: 58 after 20,000 evaluations instead of 1e-16).
         const double radius = std::sqrt(radius_sq) * random.uniform();
         const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
-        for (std::size_t d = 0; d < n_dim; ++d) v[d] = w * v[d] + offset[d] + scale * direction[d] * range[d];
+        for (std::size_t d = 0; d < n_dim; ++d) if (place(d, w * v[d] + offset[d] + scale * direction[d] * range[d])) [[unlikely]] redraw(random, d);
         break;
       }
     }
-    for (std::size_t d = 0; d < n_dim; ++d) {
-      double vd = std::clamp(v[d], -limit[d], limit[d]);
-      // A converged swarm's velocities decay geometrically into subnormal numbers, whose
-      // arithmetic is ~100 times slower on x86; such a velocity moves no coordinate of a real
-      // box, so it is set to zero (deterministically, unlike a flush-to-zero CPU mode).
-      if (std::abs(vd) < kNegligibleVelocity) vd = 0.0;
-      double xd = x[d] + vd;
-      const double lo = lower[d], hi = upper[d];
-      if (xd < lo || xd > hi) [[unlikely]] {
-        switch (options_.bounds) {
-          case BoundHandling::absorb:
-            xd = std::clamp(xd, lo, hi);
-            vd = 0.0;
-            break;
-          case BoundHandling::reflect:
-            xd = xd < lo ? lo + (lo - xd) : hi - (xd - hi);
-            xd = std::clamp(xd, lo, hi);  // a step longer than the range cannot reflect back in
-            vd = -vd;
-            break;
-          case BoundHandling::random:
-            xd = random.uniform(lo, hi);
-            vd = 0.0;
-            break;
-        }
-      }
-      v[d] = vd;
-      x[d] = xd;
-    }
+    // This particle's coordinates into the batch matrix (column-major), while they are in cache:
+    // evaluate_batch then decodes in place instead of copying the whole matrix.
+    for (std::size_t d = 0; d < n_dim; ++d) decoded[d * size_ + i] = x[d];
   }
+  coefficient_words_ = lanes.words();
   random_ = random;
 }
 
 void Swarm::evaluate_batch() {
-  decoded_ = positions_;  // continuous columns as they are
+  // Continuous columns as they are; after the first iteration the move has written them.
+  if (iteration_ == 1) decoded_ = positions_;
   for (std::size_t d = 0; d < dimension_; ++d) {
     if (!is_integer_[d]) continue;
     const double lo = problem_.variables[d].lower, hi = problem_.variables[d].upper;
@@ -438,6 +600,9 @@ void Swarm::update_bests() {
     if (fitness_(row) < personal_best_fitness_(row)) {
       personal_best_fitness_(row) = fitness_(row);
       personal_best_.row(row) = positions_.row(row);
+      if (!learning_stall_.empty()) learning_stall_[i] = 0;
+    } else if (!learning_stall_.empty()) {
+      ++learning_stall_[i];
     }
     if (fitness_(row) < best_.fitness) {
       best_.fitness = fitness_(row);

@@ -2,6 +2,7 @@
 add_executable(test-pso
   test_convergence.cpp
   test_integer.cpp
+  test_learning.cpp
   test_cache.cpp
   test_determinism.cpp
   test_state.cpp

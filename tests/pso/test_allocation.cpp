@@ -33,7 +33,8 @@ extern "C" void* realloc(void* pointer, std::size_t size) {
 namespace pso = psfc::pso;
 
 TEST_CASE("stepping a swarm allocates nothing, for every rule, topology and bound handling") {
-  const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011);
+  const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
+                             pso::VelocityRule::comprehensive_learning);
   const auto topology = GENERATE(pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
                                  pso::Topology::adaptive_random);
   const auto bounds = GENERATE(pso::BoundHandling::absorb, pso::BoundHandling::reflect, pso::BoundHandling::random);

@@ -1,6 +1,9 @@
 // Convergence on shifted test functions (issue 2): real optima, reached.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <vector>
+
 #include "functions.hpp"
 
 using namespace psfc::pso;
@@ -27,16 +30,37 @@ TEST_CASE("shifted Rosenbrock and Rastrigin improve by orders of magnitude") {
     CHECK(r.best_fitness < 1e-3 * r.records.front().best);
     CHECK(r.best_fitness < 1e3);
   }
-  SECTION("Rastrigin 10-D: at least one order of magnitude below the first iteration's best") {
+  SECTION("Rastrigin 10-D: a factor 20 below the first iteration's best") {
     // Rastrigin's ~10^10 local minima keep a 20,000-evaluation swarm at a few units.
     const Result r = minimize(Problem::box(10, -5.12, 5.12, test::shifted_rastrigin(test::shift(10, 5.12))), options);
-    CHECK(r.best_fitness < 0.1 * r.records.front().best);
-    CHECK(r.best_fitness < 20.0);
+    CHECK(r.best_fitness < 0.05 * r.records.front().best);
+    CHECK(r.best_fitness < 10.0);
   }
 }
 
+TEST_CASE("default options find Rastrigin 10-D's global optimum within 50,000 evaluations") {
+  // Comprehensive learning (the default): the median of 10 seeds reaches the optimum, more than
+  // ten orders of magnitude below the first iteration's ~100; no seed is left more than two
+  // local minima away (the constriction rule's median was 5 here).
+  std::vector<double> finals;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Options options;
+    options.seed = seed;
+    options.stopping.max_evaluations = 50000;
+    const Result r = minimize(Problem::box(10, -5.12, 5.12, test::shifted_rastrigin(test::shift(10, 5.12))), options);
+    INFO("seed " << seed << ": first " << r.records.front().best << ", final " << r.best_fitness);
+    CHECK(r.records.front().best > 50.0);
+    CHECK(r.best_fitness < 3.0);
+    finals.push_back(r.best_fitness);
+  }
+  std::sort(finals.begin(), finals.end());
+  CHECK(finals[4] < 1e-8);
+  CHECK(finals[5] < 1e-8);
+}
+
 TEST_CASE("every velocity rule with every topology converges on the sphere") {
-  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011);
+  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011,
+                             VelocityRule::comprehensive_learning);
   const auto topology = GENERATE(Topology::global_best, Topology::ring, Topology::von_neumann,
                                  Topology::adaptive_random);
   Options options;
@@ -106,4 +130,36 @@ TEST_CASE("injected initial positions are evaluated first, so the result is neve
   const Result r = minimize(Problem::box(5, -10, 10, test::shifted_sphere(o)), options);
   CHECK(r.records.front().best == 0.0);
   CHECK(r.best_fitness == 0.0);
+}
+
+TEST_CASE("comprehensive learning as published (no social term) converges on the sphere") {
+  // Pure CLPSO (social = 0): each dimension follows one exemplar's personal best, so it is slower
+  // on the sphere than with the social term, but it converges.
+  Options options;
+  options.velocity = VelocityRule::comprehensive_learning;
+  options.social = 0.0;
+  options.seed = 4;
+  options.stopping.max_evaluations = 40000;
+  const Result r = minimize(Problem::box(10, -100, 100, test::shifted_sphere(test::shift(10, 100))), options);
+  INFO("first " << r.records.front().best << ", final " << r.best_fitness);
+  CHECK(r.records.front().best > 1000.0);
+  CHECK(r.best_fitness < 1e-6);
+}
+
+TEST_CASE("comprehensive learning: the inertia falls linearly 0.9 -> 0.4 over K, or is 0.7298 without K") {
+  Options options;
+  options.velocity = VelocityRule::comprehensive_learning;
+  options.swarm_size = 10;
+  options.stopping.max_evaluations = 1010;  // K = 101
+  const Result r = minimize(Problem::box(2, -1, 1, test::shifted_sphere(Eigen::VectorXd::Zero(2))), options);
+  REQUIRE(r.records.size() == 101);
+  CHECK(r.records[0].inertia == 0.0);
+  CHECK(r.records[1].inertia == Approx(0.9));
+  CHECK(r.records[51].inertia == Approx(0.9 - 0.5 * 50.0 / 101.0));
+  Options unbounded = options;
+  unbounded.stopping = {};
+  unbounded.stopping.stall_iterations = 20;  // no iteration or evaluation limit: no horizon K
+  const Result u = minimize(Problem::box(2, -1, 1, test::shifted_sphere(Eigen::VectorXd::Zero(2))), unbounded);
+  REQUIRE(u.records.size() >= 2);
+  CHECK(u.records[1].inertia == Approx(0.7298));
 }

@@ -40,7 +40,8 @@ Options options_for(VelocityRule rule, Topology topology, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("the same seed gives the same bits, another seed another run") {
-  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011);
+  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011,
+                              VelocityRule::comprehensive_learning);
   const Problem p = Problem::box(8, -5.12, 5.12, parallel_rastrigin(1));
   const Result a = minimize(p, options_for(rule, Topology::adaptive_random, 42));
   const Result b = minimize(p, options_for(rule, Topology::adaptive_random, 42));
@@ -50,7 +51,8 @@ TEST_CASE("the same seed gives the same bits, another seed another run") {
 }
 
 TEST_CASE("1 and 2 OpenMP threads in the batch function give bit-identical runs") {
-  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011);
+  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011,
+                              VelocityRule::comprehensive_learning);
   const auto topology = GENERATE(Topology::global_best, Topology::ring, Topology::von_neumann,
                                  Topology::adaptive_random);
   std::vector<int> ids;

@@ -19,7 +19,8 @@ Result resumed_at(const Problem& p, const Options& o, std::size_t k) {
 }  // namespace
 
 TEST_CASE("save at iteration k, resume: identical to the uninterrupted run") {
-  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011);
+  const auto rule = GENERATE(VelocityRule::inertia, VelocityRule::constriction, VelocityRule::spso2011,
+                              VelocityRule::comprehensive_learning);
   const auto topology = GENERATE(Topology::global_best, Topology::ring, Topology::adaptive_random);
   Options o;
   o.velocity = rule;
@@ -63,7 +64,8 @@ TEST_CASE("the state holds what the brief lists") {
   const json j = s.state_json();
   for (const char* key : {"positions", "velocities", "personal_best_positions", "personal_best_fitness", "best",
                           "links", "random", "iteration", "evaluations", "cache_hits", "stall_iterations",
-                          "cache", "records", "inertia_horizon"})
+                          "cache", "records", "inertia_horizon", "coefficient_random", "exemplars",
+                          "learning_stall"})
     CHECK(j.contains(key));
   CHECK(j["iteration"] == 2);
   CHECK(j["records"].size() == 2);
@@ -115,6 +117,18 @@ TEST_CASE("malformed states raise StateError naming the JSON path") {
   bad = good;
   bad["swarm_size"] = 12;
   CHECK(error_path(bad) == "/swarm_size");
+  bad = good;
+  bad["exemplars"][2][5] = 40;  // swarm of 40: indices 0..39
+  CHECK(error_path(bad) == "/exemplars/2/5");
+  bad = good;
+  bad["learning_stall"] = {1, 2};
+  CHECK(error_path(bad) == "/learning_stall");
+  bad = good;
+  bad["coefficient_random"]["words"] = {0, 0, 0, 0, 1, 2, 3, 4};
+  CHECK(error_path(bad) == "/coefficient_random/words");
+  bad = good;
+  bad.erase("coefficient_random");
+  CHECK(error_path(bad) == "/coefficient_random");
   CHECK(error_path(json::array()) == "");
   CHECK_NOTHROW(Swarm::from_state(p, o, good));
 }

@@ -22,6 +22,16 @@ enum class VelocityRule {
   /// G), not uniform in volume, which stagnates from about 10 dimensions on. The sphere is
   /// drawn in coordinates scaled by each dimension's range so that mixed ranges are fair.
   spso2011,
+  /// Comprehensive learning (CLPSO, Liang, Qin, Suganthan & Baskar 2006):
+  /// v_d = w·v_d + c1·r_d·(p_{f(d),d} − x_d) [+ c2·r'_d·(l_d − x_d)]: each dimension d learns from
+  /// the personal best of one exemplar particle f(d). With probability Pc_i a dimension's exemplar
+  /// is the better of two random other particles (a tournament), else the particle itself;
+  /// Pc_i = Pc_min + (Pc_max − Pc_min)·(e^{10·i/(N−1)} − 1)/(e^10 − 1) rises over the particle
+  /// index i. A particle whose personal best has not improved for `refresh_gap` iterations draws
+  /// new exemplars. w falls linearly from inertia_start to inertia_end over the horizon K (CLPSO's
+  /// 0.9 → 0.4), or is χ = 0.7298 when the run has no iteration or evaluation limit; c1 = 1.49445.
+  /// The social term (informants' best l, from the topology) is off unless `social` > 0.
+  comprehensive_learning,
 };
 
 /// Inertia weight schedule of the inertia rule over the iteration limit K (SPEC §5).
@@ -73,16 +83,24 @@ struct Stopping {
 /// 500 iterations, the defaults 16 of 20); the robot optimiser sets that itself.
 struct Options {
   std::size_t swarm_size = 40;                          ///< particles
-  VelocityRule velocity = VelocityRule::constriction;   ///< velocity update rule
+  VelocityRule velocity = VelocityRule::comprehensive_learning;  ///< velocity update rule
   InertiaSchedule inertia = InertiaSchedule::constant;  ///< schedule (inertia rule only)
   double inertia_start = 0.9;  ///< w at k = 0 (and the constant w), dimensionless
   double inertia_end = 0.4;    ///< w at k = K for linear and sigmoid, dimensionless
   double sigmoid_n = 0.25;     ///< SDIW: fraction n of K at which w is halfway, dimensionless
   /// Cognitive (personal best) coefficient c1; unset = the rule's own: 2.0 for inertia, 2.05 for
-  /// constriction, 0.5 + ln 2 for spso2011.
+  /// constriction, 0.5 + ln 2 for spso2011, 1.49445 for comprehensive_learning.
   std::optional<double> cognitive;
-  /// Social (informants' best) coefficient c2; unset = the rule's own, as for `cognitive`.
+  /// Social (informants' best) coefficient c2; unset = the rule's own, as for `cognitive`
+  /// (0 for comprehensive_learning: pure CLPSO).
   std::optional<double> social;
+  /// comprehensive_learning: iterations without a better personal best after which a particle
+  /// draws new exemplars (CLPSO's refreshing gap m), at least 1.
+  std::size_t refresh_gap = 7;
+  /// comprehensive_learning: learning probability Pc of the first particle, in [0, 1].
+  double learning_probability_min = 0.05;
+  /// comprehensive_learning: learning probability Pc of the last particle, in [0, 1].
+  double learning_probability_max = 0.5;
   Topology topology = Topology::von_neumann;  ///< informant links
   std::size_t informants = 3;  ///< adaptive_random: particles each particle informs (K)
   /// Velocity limit per dimension as a fraction of that dimension's range (default 0.2, the

@@ -49,13 +49,20 @@ class Random {
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
 
-  /// Uniform integer in [0, n), n > 0, without modulo bias (rejection of the short last block).
+  /// Uniform integer in [0, n), n > 0, without bias: Lemire's multiply-shift with rejection
+  /// (2019), which needs a division only in the rare case that a rejection is possible.
   std::uint64_t below(std::uint64_t n) noexcept {
-    const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
-    for (;;) {
-      const std::uint64_t r = next();
-      if (r >= threshold) return r % n;
+    __extension__ using u128 = unsigned __int128;
+    u128 m = static_cast<u128>(next()) * n;
+    auto low = static_cast<std::uint64_t>(m);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
+      while (low < threshold) {
+        m = static_cast<u128>(next()) * n;
+        low = static_cast<std::uint64_t>(m);
+      }
     }
+    return static_cast<std::uint64_t>(m >> 64);
   }
 
   /// Standard normal deviate by Marsaglia's polar method (needs only log and sqrt, which are

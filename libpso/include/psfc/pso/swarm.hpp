@@ -2,6 +2,7 @@
 // The swarm as a steppable value: construct, step() one synchronous iteration (move, then one
 // batch evaluation), or run() to the end; save the whole state as JSON and resume it bit for bit.
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -59,7 +60,8 @@ class Swarm {
 
   /// Everything needed to continue: positions, velocities, personal bests and their fitness,
   /// the best, the informant links (`links[j]`: the particles j informs), the generator state, counters, the stall counter, the cache,
-  /// the record history and the inertia horizon K. Non-finite numbers are written as the
+  /// the record history and the inertia horizon K; for comprehensive_learning also the exemplars
+  /// and each particle's learning stall counter. Non-finite numbers are written as the
   /// strings "inf", "-inf", "nan".
   nlohmann::json state_json() const;
 
@@ -68,6 +70,7 @@ class Swarm {
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
+  void draw_exemplars(std::size_t particle, Random& random) noexcept;
   void add_link(std::size_t from, std::size_t to) noexcept;
   void compute_local_bests();
   double inertia_weight(std::size_t k) const noexcept;
@@ -102,13 +105,23 @@ class Swarm {
   std::vector<std::size_t> links_;      // j informs links_[j * capacity + k], k < link_count_[j]
   std::vector<std::size_t> link_count_;
   std::vector<std::size_t> local_best_;
-  Eigen::VectorXd centroid_, direction_, random_cognitive_, random_social_;  // scratch
+  Eigen::VectorXd centroid_, direction_;  // scratch
+
+  // comprehensive_learning (CLPSO): exemplar_[i * dimension_ + d] is the particle whose personal
+  // best dimension d of particle i learns from; learning_stall_[i] counts iterations without a
+  // better personal best of i; learning_probability_[i] is Pc_i.
+  std::vector<std::uint32_t> exemplar_;
+  std::vector<std::size_t> learning_stall_;
+  std::vector<double> learning_probability_;
 
   double cognitive_ = 0.0, social_ = 0.0;
   std::size_t inertia_horizon_ = 0;  // K of the linear and sigmoid schedules
   double last_inertia_ = 0.0;
 
-  Random random_;
+  Random random_;  // positions, links, exemplars, normals, bound redraws
+  // Two xoshiro256** lanes for the velocity rules' random coefficients (src/lane_random.hpp):
+  // lane k's words are [4k, 4k + 4).
+  std::array<std::uint64_t, 8> coefficient_words_{};
   Best best_;
   Eigen::VectorXd best_internal_;
   std::size_t iteration_ = 0, evaluations_ = 0, cache_hits_ = 0, stall_ = 0;
