@@ -408,6 +408,27 @@ void Swarm::move_particles() {
     }
   }
   last_inertia_ = w;
+  // One instantiation per rule and bound handling, so that the per-coordinate loop carries no
+  // test of either (measured: the generic loop computed both rules' expressions and selected).
+  const auto with_bounds = [&]<VelocityRule kRule>() {
+    switch (options_.bounds) {
+      case BoundHandling::absorb: move_with<kRule, BoundHandling::absorb>(w); break;
+      case BoundHandling::reflect: move_with<kRule, BoundHandling::reflect>(w); break;
+      case BoundHandling::random: move_with<kRule, BoundHandling::random>(w); break;
+    }
+  };
+  switch (options_.velocity) {
+    case VelocityRule::inertia: with_bounds.template operator()<VelocityRule::inertia>(); break;
+    case VelocityRule::constriction: with_bounds.template operator()<VelocityRule::constriction>(); break;
+    case VelocityRule::spso2011: with_bounds.template operator()<VelocityRule::spso2011>(); break;
+    case VelocityRule::comprehensive_learning:
+      with_bounds.template operator()<VelocityRule::comprehensive_learning>();
+      break;
+  }
+}
+
+template <VelocityRule kRule, BoundHandling kBounds>
+void Swarm::move_with(double w) {
   const double c1 = cognitive_, c2 = social_;
 
   const std::size_t n_dim = dimension_;
@@ -418,7 +439,7 @@ void Swarm::move_particles() {
   const double* personal_best = personal_best_.data();  // row-major: particle j, dimension d at j·D + d
   double* offset = centroid_.data();  // scratch: G − x of SPSO-2011
   double* direction = direction_.data();
-  const BoundHandling bounds = options_.bounds;
+  constexpr BoundHandling bounds = kBounds;
   // A local copy keeps the generator state in registers (stores through the double pointers
   // below cannot alias it, but the compiler cannot see that for a member).
   Random random = random_;
@@ -430,10 +451,11 @@ void Swarm::move_particles() {
     double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
     const double* p = personal_best_.row(static_cast<Eigen::Index>(i)).data();
     const double* g = personal_best_.row(static_cast<Eigen::Index>(l)).data();
+    // The moved coordinates also go to this particle's row of the (column-major) batch matrix,
+    // straight from registers: evaluate_batch then decodes in place instead of copying.
+    double* batch = decoded + i;
     // Each coordinate is drawn, updated, clamped and moved in one pass, in registers: staging
-    // the draws or velocities in arrays and re-reading them as vectors stalls on store
-    // forwarding, which measured slower than this scalar loop (the generator's serial chain
-    // sets its pace, the arithmetic overlaps it).
+    // the draws in arrays and re-reading them as vectors stalls on store forwarding.
     // True when coordinate d left the box under BoundHandling::random: the caller redraws it.
     const auto place = [x, v, lower, upper, limit, bounds](std::size_t d, double vd) {
       return place_coordinate(x[d], v[d], vd, lower[d], upper[d], limit[d], bounds);
@@ -442,12 +464,12 @@ void Swarm::move_particles() {
       x[d] = generator.uniform(lower[d], upper[d]);
       v[d] = 0.0;
     };
-    switch (options_.velocity) {
+    switch (kRule) {
       case VelocityRule::inertia:
       case VelocityRule::constriction:
       case VelocityRule::comprehensive_learning: {
-        const bool learning = options_.velocity == VelocityRule::comprehensive_learning;
-        const bool constricted = options_.velocity == VelocityRule::constriction;
+        constexpr bool learning = kRule == VelocityRule::comprehensive_learning;
+        constexpr bool constricted = kRule == VelocityRule::constriction;
         if (learning && (iteration_ == 2 || learning_stall_[i] >= options_.refresh_gap)) {
           // New exemplars in the first move and after refresh_gap iterations without a better
           // personal best (CLPSO's refreshing gap m).
@@ -470,14 +492,36 @@ void Swarm::move_particles() {
           const detail::F64x2 raw = constricted ? wv * (vv + c1v * r1 * (av - xv) + c2v * r2 * (gv - xv))
                                                 : wv * vv + c1v * r1 * (av - xv) + c2v * r2 * (gv - xv);
           const detail::F64x2 vd = limited_velocity(raw, load2(limit + d));
-          const detail::F64x2 xd = xv + vd;
-          const detail::I64x2 outside = (xd < load2(lower + d)) | (xd > load2(upper + d));
-          if ((outside[0] | outside[1]) == 0) [[likely]] {
-            store2(v + d, vd);
-            store2(x + d, xd);
+          const detail::F64x2 xd = xv + vd, lo = load2(lower + d), hi = load2(upper + d);
+          const detail::I64x2 below = xd < lo, above = xd > hi, outside = below | above;
+          if (bounds == BoundHandling::absorb) {
+            // Branch-free, each lane exactly place_coordinate's absorb (a branch on "a particle is
+            // at its bound" mispredicts on objectives that push it there).
+            detail::F64x2 xb = below ? lo : xd;
+            xb = above ? hi : xb;
+            store2(v + d, outside ? detail::F64x2{0.0, 0.0} : vd);
+            store2(x + d, xb);
+            batch[d * size_] = xb[0];
+            batch[(d + 1) * size_] = xb[1];
+          } else if (bounds == BoundHandling::reflect) {
+            detail::F64x2 xb = below ? lo + (lo - xd) : xd;
+            xb = above ? hi - (xd - hi) : xb;
+            xb = xb < lo ? lo : xb;  // a step longer than the range cannot reflect back in
+            xb = xb > hi ? hi : xb;
+            store2(v + d, outside ? -vd : vd);
+            store2(x + d, xb);
+            batch[d * size_] = xb[0];
+            batch[(d + 1) * size_] = xb[1];
           } else {
-            for (std::size_t lane = 0; lane < 2; ++lane)  // in order: random redraws stay fixed
-              if (place(d + lane, raw[lane])) [[unlikely]] redraw(random, d + lane);
+            if ((outside[0] | outside[1]) == 0) [[likely]] {
+              store2(v + d, vd);
+              store2(x + d, xd);
+            } else {
+              for (std::size_t lane = 0; lane < 2; ++lane)  // in order: random redraws stay fixed
+                if (place(d + lane, raw[lane])) [[unlikely]] redraw(random, d + lane);
+            }
+            batch[d * size_] = x[d];
+            batch[(d + 1) * size_] = x[d + 1];
           }
         }
         if (d < n_dim) {  // odd dimension: the first lane of one more draw
@@ -487,6 +531,7 @@ void Swarm::move_particles() {
           const double raw = constricted ? w * (v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]))
                                          : w * v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]);
           if (place(d, raw)) [[unlikely]] redraw(random, d);
+          batch[d * size_] = x[d];
         }
         break;
       }
@@ -507,13 +552,13 @@ void Swarm::move_particles() {
         // 10-D sphere: 58 after 20,000 evaluations instead of 1e-16).
         const double radius = std::sqrt(radius_sq) * random.uniform();
         const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
-        for (std::size_t d = 0; d < n_dim; ++d) if (place(d, w * v[d] + offset[d] + scale * direction[d] * range[d])) [[unlikely]] redraw(random, d);
+        for (std::size_t d = 0; d < n_dim; ++d) {
+          if (place(d, w * v[d] + offset[d] + scale * direction[d] * range[d])) [[unlikely]] redraw(random, d);
+          batch[d * size_] = x[d];
+        }
         break;
       }
     }
-    // This particle's coordinates into the batch matrix (column-major), while they are in cache:
-    // evaluate_batch then decodes in place instead of copying the whole matrix.
-    for (std::size_t d = 0; d < n_dim; ++d) decoded[d * size_ + i] = x[d];
   }
   coefficient_words_ = lanes.words();
   random_ = random;

@@ -67,6 +67,8 @@ class Swarm {
 
  private:
   void move_particles();
+  template <VelocityRule kRule, BoundHandling kBounds>
+  void move_with(double w);
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
