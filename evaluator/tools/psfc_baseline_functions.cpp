@@ -112,13 +112,17 @@ double cec_error(double e) { return e < 1e-8 ? 0.0 : e; }
 
 pso::Options pso_options(const FunctionsOptions& o) {
   pso::Options options;  // the library's defaults unless --pso-velocity / --pso-topology
-  for (auto v : {pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011})
+  for (auto v : {pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
+                 pso::VelocityRule::comprehensive_learning})
     if (o.pso_velocity == pso::to_string(v)) options.velocity = v;
   for (auto t : {pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
                  pso::Topology::adaptive_random})
     if (o.pso_topology == pso::to_string(t)) options.topology = t;
   if (options.velocity == pso::VelocityRule::inertia) options.inertia = pso::InertiaSchedule::linear;
   if (o.pso_velocity_clamp >= 0.0) options.velocity_clamp = o.pso_velocity_clamp;
+  if (o.pso_cognitive >= 0.0) options.cognitive = o.pso_cognitive;
+  if (o.pso_social >= 0.0) options.social = o.pso_social;
+  if (o.pso_refresh_gap > 0) options.refresh_gap = o.pso_refresh_gap;
   return options;
 }
 
@@ -221,17 +225,29 @@ CLI::App* add_functions_command(CLI::App& app, FunctionsOptions& o) {
   for (const auto& [name, algorithm] : nlopt_methods()) method_names.push_back(name);
   cmd->add_option("--budget", o.budget, "fitness evaluations per run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--swarm", o.swarm, "libpso swarm size")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--seeds", o.seeds, "runs per case (seeds 1..N)")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", o.seeds, "runs per case (seeds first-seed .. first-seed + N - 1)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--first-seed", o.first_seed, "first seed (another range checks a choice made on seeds 1..N)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", o.json, "print one JSON object: cases and overhead_ns_per_eval");
   cmd->add_option("--functions", o.functions, "functions to run")->capture_default_str()->check(CLI::IsMember(function_names));
   cmd->add_option("--dims", o.dims, "dimensions to run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--methods", o.methods, "methods to run")->capture_default_str()->check(CLI::IsMember(method_names));
   cmd->add_option("--pso-velocity", o.pso_velocity, "libpso velocity rule (default: the library's)")
-      ->check(CLI::IsMember({"inertia", "constriction", "spso2011"}));
+      ->check(CLI::IsMember({"inertia", "constriction", "spso2011", "comprehensive_learning"}));
   cmd->add_option("--pso-topology", o.pso_topology, "libpso topology (default: the library's)")
       ->check(CLI::IsMember({"global_best", "ring", "von_neumann", "adaptive_random"}));
   cmd->add_option("--pso-velocity-clamp", o.pso_velocity_clamp,
                   "libpso velocity clamp as a fraction of the range, 0 = none (default: the library's)");
+  cmd->add_option("--pso-cognitive", o.pso_cognitive, "libpso cognitive coefficient c1 (default: the rule's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pso-social", o.pso_social, "libpso social coefficient c2 (default: the rule's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pso-refresh-gap", o.pso_refresh_gap,
+                  "libpso comprehensive_learning refreshing gap m (default: the library's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--overhead-evaluations", o.overhead_evaluations,
                   "evaluations of the trivial 30-D run that measures libpso's cost per evaluation")
       ->capture_default_str()
@@ -255,7 +271,7 @@ int run_functions(const FunctionsOptions& o) {
       const Shifted shifted{&f, shift_of(f, dim)};
       for (const auto& method : o.methods) {
         std::vector<double> errors;
-        for (std::uint64_t seed = 1; seed <= o.seeds; ++seed) {
+        for (std::uint64_t seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
           if (progress)
             std::fprintf(stderr, "\r[%zu/%zu] %s %zu-D %s seed %llu        ", ++done, total, f.name.c_str(), dim,
                          method.c_str(), static_cast<unsigned long long>(seed));

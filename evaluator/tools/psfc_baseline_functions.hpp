@@ -15,7 +15,8 @@ namespace psfc::baseline {
 struct FunctionsOptions {
   std::size_t budget = 50000;      ///< fitness evaluations per run, every method alike
   std::size_t swarm = 40;          ///< libpso swarm size
-  std::size_t seeds = 10;          ///< runs per (function, dim, method), seeds 1..seeds
+  std::size_t seeds = 10;          ///< runs per (function, dim, method), seeds first_seed, first_seed + 1, ...
+  std::uint64_t first_seed = 1;    ///< first seed of the runs
   bool json = false;               ///< print one JSON object instead of the table
   std::vector<std::string> functions{"sphere", "rosenbrock", "rastrigin", "ackley", "griewank"};
   std::vector<std::size_t> dims{10, 30};  ///< dimensions to run
@@ -23,6 +24,9 @@ struct FunctionsOptions {
   std::string pso_velocity;   ///< libpso velocity rule by name; empty = the library's default
   std::string pso_topology;   ///< libpso topology by name; empty = the library's default
   double pso_velocity_clamp = -1.0;  ///< libpso velocity clamp (fraction of range); < 0 = default
+  double pso_cognitive = -1.0;       ///< libpso cognitive coefficient c1; < 0 = the rule's default
+  double pso_social = -1.0;          ///< libpso social coefficient c2; < 0 = the rule's default
+  std::size_t pso_refresh_gap = 0;   ///< libpso comprehensive_learning refreshing gap; 0 = default
   std::size_t overhead_evaluations = 400000;  ///< evaluations of the trivial 30-D overhead run
 };
 

@@ -21,6 +21,7 @@ constexpr double kConstrictionChi = 0.7298;  // Clerc & Kennedy 2002, SPEC §5
 const double kSpsoInertia = 1.0 / (2.0 * std::numbers::ln2);  // SPSO-2011, SPEC §5
 const double kSpsoAcceleration = 0.5 + std::numbers::ln2;      // SPSO-2011, SPEC §5
 constexpr double kClpsoAcceleration = 1.49445;  // Liang et al. 2006, CLPSO's c
+constexpr double kClpsoSocial = 1.0;  // libpso's social term on CLPSO, chosen by measurement
 
 void check_options(const Problem& problem, const Options& o) {
   const auto bad = [](const std::string& what) {
@@ -165,7 +166,7 @@ Swarm::Swarm(Problem problem, Options options)
       break;
     case VelocityRule::comprehensive_learning:
       cognitive_ = options_.cognitive.value_or(kClpsoAcceleration);
-      social_ = options_.social.value_or(kClpsoAcceleration);
+      social_ = options_.social.value_or(kClpsoSocial);
       break;
   }
 

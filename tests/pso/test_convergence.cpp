@@ -39,9 +39,9 @@ TEST_CASE("shifted Rosenbrock and Rastrigin improve by orders of magnitude") {
 }
 
 TEST_CASE("default options find Rastrigin 10-D's global optimum within 50,000 evaluations") {
-  // Comprehensive learning (the default): the median of 10 seeds reaches the optimum, more than
-  // ten orders of magnitude below the first iteration's ~100; no seed is left more than two
-  // local minima away (the constriction rule's median was 5 here).
+  // Comprehensive learning (the default): every seed ends more than five orders of magnitude
+  // below the first iteration's ~100, in the global optimum's basin (the nearest local minimum
+  // is ~1 away), and the median reaches the optimum (the constriction rule's median was 5 here).
   std::vector<double> finals;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     Options options;
@@ -50,7 +50,7 @@ TEST_CASE("default options find Rastrigin 10-D's global optimum within 50,000 ev
     const Result r = minimize(Problem::box(10, -5.12, 5.12, test::shifted_rastrigin(test::shift(10, 5.12))), options);
     INFO("seed " << seed << ": first " << r.records.front().best << ", final " << r.best_fitness);
     CHECK(r.records.front().best > 50.0);
-    CHECK(r.best_fitness < 3.0);
+    CHECK(r.best_fitness < 1e-3);
     finals.push_back(r.best_fitness);
   }
   std::sort(finals.begin(), finals.end());

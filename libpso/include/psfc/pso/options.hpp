@@ -22,15 +22,18 @@ enum class VelocityRule {
   /// G), not uniform in volume, which stagnates from about 10 dimensions on. The sphere is
   /// drawn in coordinates scaled by each dimension's range so that mixed ranges are fair.
   spso2011,
-  /// Comprehensive learning (CLPSO, Liang, Qin, Suganthan & Baskar 2006):
-  /// v_d = w·v_d + c1·r_d·(p_{f(d),d} − x_d) [+ c2·r'_d·(l_d − x_d)]: each dimension d learns from
-  /// the personal best of one exemplar particle f(d). With probability Pc_i a dimension's exemplar
-  /// is the better of two random other particles (a tournament), else the particle itself;
-  /// Pc_i = Pc_min + (Pc_max − Pc_min)·(e^{10·i/(N−1)} − 1)/(e^10 − 1) rises over the particle
-  /// index i. A particle whose personal best has not improved for `refresh_gap` iterations draws
-  /// new exemplars. w falls linearly from inertia_start to inertia_end over the horizon K (CLPSO's
-  /// 0.9 → 0.4), or is χ = 0.7298 when the run has no iteration or evaluation limit; c1 = 1.49445.
-  /// The social term (informants' best l, from the topology) is off unless `social` > 0.
+  /// Comprehensive learning (CLPSO, Liang, Qin, Suganthan & Baskar 2006) with a social term:
+  /// v_d = w·v_d + c1·r_d·(p_{f(d),d} − x_d) + c2·r'_d·(l_d − x_d). Each dimension d learns from
+  /// the personal best of one exemplar particle f(d): with probability Pc_i the better of two
+  /// random other particles (a tournament), else the particle itself, and at least one dimension
+  /// from another; Pc_i = Pc_min + (Pc_max − Pc_min)·(e^{10·i/(N−1)} − 1)/(e^10 − 1) rises over
+  /// the particle index i. A particle whose personal best has not improved for `refresh_gap`
+  /// iterations draws new exemplars. w falls linearly from inertia_start to inertia_end over the
+  /// horizon K (CLPSO's 0.9 → 0.4), or is χ = 0.7298 when the run has no iteration or evaluation
+  /// limit. c1 = 1.49445 (CLPSO's c); c2 = 1.0 towards l, the informants' best of the topology
+  /// as in the other rules (measured: 0, 0.5, 1.0, 1.49445, 2.0; 1.0 best on seeds 1..10 and
+  /// 11..30). `social` = 0 gives CLPSO as published, which learns only from exemplars: on the
+  /// benchmark it converged too slowly in 30-D at 50,000 evaluations (sphere 2.2, Ackley 2.2).
   comprehensive_learning,
 };
 
@@ -76,23 +79,28 @@ struct Stopping {
 };
 
 /// All settings of a run. The defaults are the continuous setting chosen by measurement
-/// (results/baseline-functions.md): constriction with the von Neumann topology was the best of
-/// the 12 rule × topology pairs on the shifted benchmark set, and a velocity clamp of 0.2 of the
-/// range beat 0.1, 0.3, 0.5, 1 and none there. For integer codes the inertia rule with the
-/// sigmoid schedule is more reliable (20 of 20 seeds find a hidden 20-code ternary vector in
-/// 500 iterations, the defaults 16 of 20); the robot optimiser sets that itself.
+/// (`psfc-baseline functions`, results/baseline-functions.md): comprehensive learning with the
+/// social term and the von Neumann topology, velocity clamp 0.2 of the range. Against the
+/// previous default (constriction, von Neumann, same clamp) it finds Rastrigin 10-D's optimum
+/// (median 0 instead of 5.0 over seeds 1..10) and reaches Ackley 30-D's (0 instead of 1.7e-7),
+/// and takes Rastrigin 30-D from 49 to about 16, at the same cost on sphere, Griewank and
+/// Rosenbrock; pure CLPSO (social = 0) and the global-best, ring and adaptive random topologies
+/// were worse, the choice was checked on seeds 11..30 too. Nothing is tuned per function. For
+/// integer codes the inertia rule with the sigmoid schedule is more reliable (the robot
+/// optimiser sets that itself).
 struct Options {
   std::size_t swarm_size = 40;                          ///< particles
   VelocityRule velocity = VelocityRule::comprehensive_learning;  ///< velocity update rule
-  InertiaSchedule inertia = InertiaSchedule::constant;  ///< schedule (inertia rule only)
-  double inertia_start = 0.9;  ///< w at k = 0 (and the constant w), dimensionless
-  double inertia_end = 0.4;    ///< w at k = K for linear and sigmoid, dimensionless
+  /// Schedule of the inertia rule (comprehensive_learning always falls linearly, see there).
+  InertiaSchedule inertia = InertiaSchedule::constant;
+  double inertia_start = 0.9;  ///< w at k = 0 (and the constant w), dimensionless; also CLPSO's
+  double inertia_end = 0.4;    ///< w at k = K for linear, sigmoid and CLPSO, dimensionless
   double sigmoid_n = 0.25;     ///< SDIW: fraction n of K at which w is halfway, dimensionless
   /// Cognitive (personal best) coefficient c1; unset = the rule's own: 2.0 for inertia, 2.05 for
   /// constriction, 0.5 + ln 2 for spso2011, 1.49445 for comprehensive_learning.
   std::optional<double> cognitive;
   /// Social (informants' best) coefficient c2; unset = the rule's own, as for `cognitive`
-  /// (0 for comprehensive_learning: pure CLPSO).
+  /// (comprehensive_learning: 1.0; 0 = CLPSO as published).
   std::optional<double> social;
   /// comprehensive_learning: iterations without a better personal best after which a particle
   /// draws new exemplars (CLPSO's refreshing gap m), at least 1.
