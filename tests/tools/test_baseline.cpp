@@ -3,9 +3,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -70,4 +72,39 @@ TEST_CASE("a bad command line exits with status 2 and a usage line") {
     CHECK(r.status == 2);
     CHECK(r.out.find("usage: psfc-baseline") != std::string::npos);
   }
+}
+
+TEST_CASE("the first seed option moves the seed range: two one-seed runs make up the two-seed run") {
+  const std::string common = "functions --functions rastrigin --dims 4 --methods libpso --budget 1500 --json "
+                             "--overhead-evaluations 2000 ";
+  const auto median_of = [&](const std::string& seeds) {
+    const Run r = run(common + seeds);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j["cases"].size() == 1);
+    return std::pair{j["cases"][0]["median"].get<double>(), j["cases"][0]["best"].get<double>()};
+  };
+  const auto [one, one_best] = median_of("--seeds 1 --first-seed 1");
+  const auto [two, two_best] = median_of("--seeds 1 --first-seed 2");
+  const auto [both, both_best] = median_of("--seeds 2");
+  CHECK(one != two);  // different seeds, different runs (4-D Rastrigin after 1,500 evaluations)
+  CHECK(both == Approx(0.5 * (one + two)).epsilon(1e-12));
+  CHECK(both_best == std::min(one, two));
+}
+
+TEST_CASE("every libpso velocity rule is selectable, comprehensive learning with its own options") {
+  for (const char* rule : {"inertia", "constriction", "spso2011", "comprehensive_learning"}) {
+    const Run r = run(std::string("functions --functions sphere --dims 5 --methods libpso --budget 4000 --seeds 2 --json "
+                                  "--overhead-evaluations 2000 --pso-velocity ") + rule);
+    INFO(rule);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["cases"][0]["median"].get<double>() < 1.0);
+  }
+  const Run pure = run("functions --functions sphere --dims 5 --methods libpso --budget 4000 --seeds 2 --json "
+                       "--overhead-evaluations 2000 --pso-velocity comprehensive_learning --pso-social 0 "
+                       "--pso-refresh-gap 5");
+  REQUIRE(pure.status == 0);
+  CHECK(nlohmann::json::parse(pure.out)["cases"][0]["median"].get<double>() < 1.0);
+  CHECK(run("functions --pso-velocity nosuch 2>&1").status == 2);
 }
