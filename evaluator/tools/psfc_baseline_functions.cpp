@@ -5,6 +5,7 @@
 
 #include "psfc_baseline_functions.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -195,25 +196,41 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double overhead_ns_per_eval(const FunctionsOptions& o) {
-  // A trivial 30-D objective: nearly all the time is libpso's own bookkeeping. Wall time of the
-  // whole run (construction included) over its evaluations, the least of five runs: the one
-  // least disturbed by other processes on a shared machine.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Overhead {
+  double cpu_ns = 0.0;   // CPU time of the run per evaluation, least of five runs
+  double wall_ns = 0.0;  // wall time of the run per evaluation, least of five runs
+};
+
+Overhead overhead_ns_per_eval(const FunctionsOptions& o) {
+  // A trivial 30-D objective: nearly all the time is libpso's own bookkeeping. The CPU time of
+  // this thread for the whole run (construction included) over its evaluations, the least of
+  // five runs, is the figure: on a shared machine wall time also counts the time other
+  // processes held the core (measured under load 4 to 6: wall 1.3 to 1.6 times the CPU time).
   const auto trivial = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
     f = x.col(0);
   };
-  std::vector<double> per_eval;
+  Overhead least{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (int repeat = 0; repeat < 5; ++repeat) {
     pso::Options options = pso_options(o);
     options.swarm_size = o.swarm;
     options.seed = static_cast<std::uint64_t>(repeat) + 1;
     options.stopping.max_evaluations = o.overhead_evaluations;
-    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_s();
+    const auto wall_start = std::chrono::steady_clock::now();
     const pso::Result r = pso::minimize(pso::Problem::box(30, -100.0, 100.0, trivial), options);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    per_eval.push_back(s * 1e9 / static_cast<double>(r.evaluations));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double cpu = thread_cpu_s() - cpu_start;
+    const auto evaluations = static_cast<double>(r.evaluations);
+    least.cpu_ns = std::min(least.cpu_ns, cpu * 1e9 / evaluations);
+    least.wall_ns = std::min(least.wall_ns, wall * 1e9 / evaluations);
   }
-  return *std::min_element(per_eval.begin(), per_eval.end());
+  return least;
 }
 
 }  // namespace
@@ -231,7 +248,7 @@ CLI::App* add_functions_command(CLI::App& app, FunctionsOptions& o) {
   cmd->add_option("--first-seed", o.first_seed, "first seed (another range checks a choice made on seeds 1..N)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", o.json, "print one JSON object: cases and overhead_ns_per_eval");
+  cmd->add_flag("--json", o.json, "print one JSON object: cases, overhead_ns_per_eval (CPU) and overhead_wall_ns_per_eval");
   cmd->add_option("--functions", o.functions, "functions to run")->capture_default_str()->check(CLI::IsMember(function_names));
   cmd->add_option("--dims", o.dims, "dimensions to run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--methods", o.methods, "methods to run")->capture_default_str()->check(CLI::IsMember(method_names));
@@ -285,7 +302,7 @@ int run_functions(const FunctionsOptions& o) {
     }
   }
   if (progress) std::fprintf(stderr, "\r[overhead] trivial 30-D objective, %zu evaluations        ", o.overhead_evaluations);
-  const double overhead = overhead_ns_per_eval(o);
+  const Overhead overhead = overhead_ns_per_eval(o);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
 
   // libpso against the best NLopt median of the same (function, dim).
@@ -311,7 +328,8 @@ int run_functions(const FunctionsOptions& o) {
       out["cases"].push_back({{"function", c.function}, {"dim", c.dim}, {"method", c.method}, {"median", c.median},
                               {"best", c.best}});
     out["libpso_at_or_below_best_nlopt"] = {{"cases", at_or_below}, {"of", compared}};
-    out["overhead_ns_per_eval"] = overhead;
+    out["overhead_ns_per_eval"] = overhead.cpu_ns;
+    out["overhead_wall_ns_per_eval"] = overhead.wall_ns;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -321,8 +339,9 @@ int run_functions(const FunctionsOptions& o) {
   for (const auto& c : cases)
     std::printf("| %s | %zu | %s | %.4g | %.4g |\n", c.function.c_str(), c.dim, c.method.c_str(), c.median, c.best);
   std::printf("\nlibpso median at or below the best NLopt median: %zu of %zu cases\n", at_or_below, compared);
-  std::printf("libpso bookkeeping: %.1f ns per evaluation (trivial 30-D objective, swarm %zu, %zu evaluations)\n",
-              overhead, o.swarm, o.overhead_evaluations);
+  std::printf("libpso bookkeeping: %.1f ns CPU time per evaluation, %.1f ns wall time (trivial 30-D objective, "
+              "swarm %zu, %zu evaluations)\n",
+              overhead.cpu_ns, overhead.wall_ns, o.swarm, o.overhead_evaluations);
   return 0;
 }
 

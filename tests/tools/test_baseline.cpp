@@ -51,6 +51,9 @@ TEST_CASE("functions --json prints the cases and the overhead") {
   CHECK(j["cases"].size() == 6);
   REQUIRE(j["overhead_ns_per_eval"].is_number());
   CHECK(j["overhead_ns_per_eval"].get<double>() > 0.0);
+  REQUIRE(j["overhead_wall_ns_per_eval"].is_number());
+  // CPU time of one thread cannot exceed the wall time it ran in (1 % for clock granularity).
+  CHECK(j["overhead_ns_per_eval"].get<double>() <= 1.01 * j["overhead_wall_ns_per_eval"].get<double>());
 }
 
 TEST_CASE("the method filter and a real improvement: libpso on the 5-D sphere") {
