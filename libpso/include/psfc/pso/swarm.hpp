@@ -59,10 +59,12 @@ class Swarm {
   const Options& options() const noexcept { return options_; }
 
   /// Everything needed to continue: positions, velocities, personal bests and their fitness,
-  /// the best, the informant links (`links[j]`: the particles j informs), the generator state, counters, the stall counter, the cache,
-  /// the record history and the inertia horizon K; for comprehensive_learning also the exemplars
-  /// and each particle's learning stall counter. Non-finite numbers are written as the
-  /// strings "inf", "-inf", "nan".
+  /// the best, the informant links (`links[j]`: the particles j informs), both generators'
+  /// states (`random`, `coefficient_random`), counters, the stall counter, the cache, the record
+  /// history and the inertia horizon K; for comprehensive_learning also the exemplars
+  /// (`exemplars[i][d]`: the particle whose personal best dimension d of i learns from) and each
+  /// particle's learning stall counter. Non-finite numbers are written as the strings "inf",
+  /// "-inf", "nan".
   nlohmann::json state_json() const;
 
  private:
