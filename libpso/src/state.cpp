@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 constexpr std::string_view kFormat = "psfc-pso-state";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: coefficient_random, exemplars, learning_stall
 
 json number(double x) {
   if (std::isfinite(x)) return x;
