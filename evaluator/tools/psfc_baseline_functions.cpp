@@ -5,6 +5,7 @@
 
 #include "psfc_baseline_functions.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -112,13 +113,17 @@ double cec_error(double e) { return e < 1e-8 ? 0.0 : e; }
 
 pso::Options pso_options(const FunctionsOptions& o) {
   pso::Options options;  // the library's defaults unless --pso-velocity / --pso-topology
-  for (auto v : {pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011})
+  for (auto v : {pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
+                 pso::VelocityRule::comprehensive_learning})
     if (o.pso_velocity == pso::to_string(v)) options.velocity = v;
   for (auto t : {pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
                  pso::Topology::adaptive_random})
     if (o.pso_topology == pso::to_string(t)) options.topology = t;
   if (options.velocity == pso::VelocityRule::inertia) options.inertia = pso::InertiaSchedule::linear;
   if (o.pso_velocity_clamp >= 0.0) options.velocity_clamp = o.pso_velocity_clamp;
+  if (o.pso_cognitive >= 0.0) options.cognitive = o.pso_cognitive;
+  if (o.pso_social >= 0.0) options.social = o.pso_social;
+  if (o.pso_refresh_gap > 0) options.refresh_gap = o.pso_refresh_gap;
   return options;
 }
 
@@ -191,25 +196,41 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double overhead_ns_per_eval(const FunctionsOptions& o) {
-  // A trivial 30-D objective: nearly all the time is libpso's own bookkeeping. Wall time of the
-  // whole run (construction included) over its evaluations, the least of five runs: the one
-  // least disturbed by other processes on a shared machine.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Overhead {
+  double cpu_ns = 0.0;   // CPU time of the run per evaluation, least of five runs
+  double wall_ns = 0.0;  // wall time of the run per evaluation, least of five runs
+};
+
+Overhead overhead_ns_per_eval(const FunctionsOptions& o) {
+  // A trivial 30-D objective: nearly all the time is libpso's own bookkeeping. The CPU time of
+  // this thread for the whole run (construction included) over its evaluations, the least of
+  // five runs, is the figure: on a shared machine wall time also counts the time other
+  // processes held the core (measured under load 4 to 6: wall 1.3 to 1.6 times the CPU time).
   const auto trivial = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
     f = x.col(0);
   };
-  std::vector<double> per_eval;
+  Overhead least{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (int repeat = 0; repeat < 5; ++repeat) {
     pso::Options options = pso_options(o);
     options.swarm_size = o.swarm;
     options.seed = static_cast<std::uint64_t>(repeat) + 1;
     options.stopping.max_evaluations = o.overhead_evaluations;
-    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_s();
+    const auto wall_start = std::chrono::steady_clock::now();
     const pso::Result r = pso::minimize(pso::Problem::box(30, -100.0, 100.0, trivial), options);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    per_eval.push_back(s * 1e9 / static_cast<double>(r.evaluations));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double cpu = thread_cpu_s() - cpu_start;
+    const auto evaluations = static_cast<double>(r.evaluations);
+    least.cpu_ns = std::min(least.cpu_ns, cpu * 1e9 / evaluations);
+    least.wall_ns = std::min(least.wall_ns, wall * 1e9 / evaluations);
   }
-  return *std::min_element(per_eval.begin(), per_eval.end());
+  return least;
 }
 
 }  // namespace
@@ -221,17 +242,29 @@ CLI::App* add_functions_command(CLI::App& app, FunctionsOptions& o) {
   for (const auto& [name, algorithm] : nlopt_methods()) method_names.push_back(name);
   cmd->add_option("--budget", o.budget, "fitness evaluations per run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--swarm", o.swarm, "libpso swarm size")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--seeds", o.seeds, "runs per case (seeds 1..N)")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", o.json, "print one JSON object: cases and overhead_ns_per_eval");
+  cmd->add_option("--seeds", o.seeds, "runs per case (seeds first-seed .. first-seed + N - 1)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--first-seed", o.first_seed, "first seed (another range checks a choice made on seeds 1..N)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", o.json, "print one JSON object: cases, overhead_ns_per_eval (CPU) and overhead_wall_ns_per_eval");
   cmd->add_option("--functions", o.functions, "functions to run")->capture_default_str()->check(CLI::IsMember(function_names));
   cmd->add_option("--dims", o.dims, "dimensions to run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--methods", o.methods, "methods to run")->capture_default_str()->check(CLI::IsMember(method_names));
   cmd->add_option("--pso-velocity", o.pso_velocity, "libpso velocity rule (default: the library's)")
-      ->check(CLI::IsMember({"inertia", "constriction", "spso2011"}));
+      ->check(CLI::IsMember({"inertia", "constriction", "spso2011", "comprehensive_learning"}));
   cmd->add_option("--pso-topology", o.pso_topology, "libpso topology (default: the library's)")
       ->check(CLI::IsMember({"global_best", "ring", "von_neumann", "adaptive_random"}));
   cmd->add_option("--pso-velocity-clamp", o.pso_velocity_clamp,
                   "libpso velocity clamp as a fraction of the range, 0 = none (default: the library's)");
+  cmd->add_option("--pso-cognitive", o.pso_cognitive, "libpso cognitive coefficient c1 (default: the rule's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pso-social", o.pso_social, "libpso social coefficient c2 (default: the rule's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pso-refresh-gap", o.pso_refresh_gap,
+                  "libpso comprehensive_learning refreshing gap m (default: the library's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--overhead-evaluations", o.overhead_evaluations,
                   "evaluations of the trivial 30-D run that measures libpso's cost per evaluation")
       ->capture_default_str()
@@ -255,7 +288,7 @@ int run_functions(const FunctionsOptions& o) {
       const Shifted shifted{&f, shift_of(f, dim)};
       for (const auto& method : o.methods) {
         std::vector<double> errors;
-        for (std::uint64_t seed = 1; seed <= o.seeds; ++seed) {
+        for (std::uint64_t seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
           if (progress)
             std::fprintf(stderr, "\r[%zu/%zu] %s %zu-D %s seed %llu        ", ++done, total, f.name.c_str(), dim,
                          method.c_str(), static_cast<unsigned long long>(seed));
@@ -269,7 +302,7 @@ int run_functions(const FunctionsOptions& o) {
     }
   }
   if (progress) std::fprintf(stderr, "\r[overhead] trivial 30-D objective, %zu evaluations        ", o.overhead_evaluations);
-  const double overhead = overhead_ns_per_eval(o);
+  const Overhead overhead = overhead_ns_per_eval(o);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
 
   // libpso against the best NLopt median of the same (function, dim).
@@ -295,7 +328,8 @@ int run_functions(const FunctionsOptions& o) {
       out["cases"].push_back({{"function", c.function}, {"dim", c.dim}, {"method", c.method}, {"median", c.median},
                               {"best", c.best}});
     out["libpso_at_or_below_best_nlopt"] = {{"cases", at_or_below}, {"of", compared}};
-    out["overhead_ns_per_eval"] = overhead;
+    out["overhead_ns_per_eval"] = overhead.cpu_ns;
+    out["overhead_wall_ns_per_eval"] = overhead.wall_ns;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -305,8 +339,9 @@ int run_functions(const FunctionsOptions& o) {
   for (const auto& c : cases)
     std::printf("| %s | %zu | %s | %.4g | %.4g |\n", c.function.c_str(), c.dim, c.method.c_str(), c.median, c.best);
   std::printf("\nlibpso median at or below the best NLopt median: %zu of %zu cases\n", at_or_below, compared);
-  std::printf("libpso bookkeeping: %.1f ns per evaluation (trivial 30-D objective, swarm %zu, %zu evaluations)\n",
-              overhead, o.swarm, o.overhead_evaluations);
+  std::printf("libpso bookkeeping: %.1f ns CPU time per evaluation, %.1f ns wall time (trivial 30-D objective, "
+              "swarm %zu, %zu evaluations)\n",
+              overhead.cpu_ns, overhead.wall_ns, o.swarm, o.overhead_evaluations);
   return 0;
 }
 
