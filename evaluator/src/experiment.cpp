@@ -36,11 +36,7 @@ fs::path relative_to(const fs::path& file, const std::string& entry) {
 }
 
 std::size_t count_or(JsonObjectReader& r, std::string_view key, std::size_t fallback, int min) {
-  const int value = r.integer_or(key, static_cast<int>(fallback), min);
-  // JsonObjectReader::integer checks only the upper bound of a JSON unsigned value (libcdb
-  // bug, reported): check the lower one here.
-  if (value < min) r.fail(key, "expected an integer >= " + std::to_string(min) + ", got " + std::to_string(value));
-  return static_cast<std::size_t>(value);
+  return static_cast<std::size_t>(r.integer_or(key, static_cast<int>(fallback), min));
 }
 
 void check_format(JsonObjectReader& root) {
@@ -48,9 +44,7 @@ void check_format(JsonObjectReader& root) {
   if (format != kExperimentFormat) {
     root.fail("format", std::string("expected \"") + kExperimentFormat + "\", got \"" + format + "\"");
   }
-  if (root.integer("version", kExperimentVersion, kExperimentVersion) != kExperimentVersion) {
-    root.fail("version", "expected " + std::to_string(kExperimentVersion));
-  }
+  root.integer("version", kExperimentVersion, kExperimentVersion);
 }
 
 Weights read_weights(JsonObjectReader r) {

@@ -126,9 +126,7 @@ Checkpoint read_checkpoint(const fs::path& path, const eval::Experiment& e) {
   const std::string file = path.string();
   cdb::JsonObjectReader r(doc, file);
   if (r.string("format") != kCheckpointFormat) r.fail("format", std::string("expected \"") + kCheckpointFormat + "\"");
-  if (r.integer("version", kCheckpointVersion, kCheckpointVersion) != kCheckpointVersion) {
-    r.fail("version", "expected " + std::to_string(kCheckpointVersion));
-  }
+  r.integer("version", kCheckpointVersion, kCheckpointVersion);
   (void)r.string("experiment");
   const std::string hash = r.string("experiment_hash");
   if (hash != e.hash) {

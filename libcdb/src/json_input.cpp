@@ -278,14 +278,16 @@ int JsonObjectReader::integer(std::string_view key, int min, int max) {
   const nlohmann::json& v = value(key);
   const std::string range = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (!v.is_number_integer()) fail(key, "expected " + range + ", got " + json_type_name(v));
-  const bool is_unsigned = v.is_number_unsigned();
-  const auto as_signed = is_unsigned ? 0 : v.get<std::int64_t>();
-  const auto as_unsigned = is_unsigned ? v.get<std::uint64_t>() : 0;
-  if ((is_unsigned && as_unsigned > static_cast<std::uint64_t>(max)) ||
-      (!is_unsigned && (as_signed < min || as_signed > max))) {
+  // nlohmann stores non-negative literals as unsigned: compare every value as int64 (anything
+  // beyond that is out of range for an int anyway), so both bounds apply to both kinds.
+  const bool too_big_for_int64 =
+      v.is_number_unsigned() &&
+      v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  const std::int64_t value = too_big_for_int64 ? 0 : v.get<std::int64_t>();
+  if (too_big_for_int64 || value < min || value > max) {
     fail(key, "expected " + range + ", got " + v.dump());
   }
-  return is_unsigned ? static_cast<int>(as_unsigned) : static_cast<int>(as_signed);
+  return static_cast<int>(value);
 }
 
 int JsonObjectReader::integer_or(std::string_view key, int fallback, int min, int max) {

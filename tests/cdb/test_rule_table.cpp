@@ -212,6 +212,8 @@ TEST_CASE("bad tables name the file and the JSON path and the fault", "[rule_tab
   expect_error(with([](json& j) { j.erase("format"); }), "", "missing required key \"format\"");
   expect_error(with([](json& j) { j["version"] = 2; }), "/version", "unsupported version 2");
   expect_error(with([](json& j) { j["version"] = "1"; }), "/version", "expected an integer");
+  expect_error(with([](json& j) { j["version"] = 0; }), "/version", "unsupported version 0");
+  expect_error(with([](json& j) { j["version"] = -1; }), "/version", "unsupported version -1");
   expect_error(with([](json& j) { j["bbcs"][0]["codes"]["obs"][2] = 2; }), "/bbcs/0/codes/obs/2",
                "expected a rule code -1, 0 or 1, got 2");
   expect_error(with([](json& j) { j["bbcs"][0]["codes"]["goal"][0] = -2; }), "/bbcs/0/codes/goal/0",
@@ -315,6 +317,14 @@ TEST_CASE("the strict reader: typed getters and defaults and unknown keys", "[js
   CHECK_THROWS_WITH(wrong.number("limit", {.min = 0, .max = 1}), "f.json: /limit: expected a number in [0, 1], got 5");
   CHECK_THROWS_WITH(wrong.string("limit"), "f.json: /limit: expected a string, got an integer");
   CHECK_THROWS_WITH(wrong.number("nothing"), "f.json: (root): missing required key \"nothing\"");
+  // Both bounds hold for non-negative literals (stored unsigned by nlohmann) and negative ones.
+  const json ints = json::parse(R"({"zero": 0, "big": 7, "neg": -3, "huge": 18446744073709551615})");
+  JsonObjectReader bounded(ints, "i.json");
+  CHECK_THROWS_WITH(bounded.integer("zero", 1, 10), "i.json: /zero: expected an integer in [1, 10], got 0");
+  CHECK_THROWS_WITH(bounded.integer("big", -10, -1), "i.json: /big: expected an integer in [-10, -1], got 7");
+  CHECK_THROWS_WITH(bounded.integer("neg", 0, 10), "i.json: /neg: expected an integer in [0, 10], got -3");
+  CHECK_THROWS_WITH(bounded.integer("huge", 0, 10), "i.json: /huge: expected an integer in [0, 10], got 18446744073709551615");
+  CHECK(bounded.integer("neg", -5, -1) == -3);
   json inf = {{"x", std::numeric_limits<double>::infinity()}};
   JsonObjectReader infinite(inf, "g.json", "/deep");
   CHECK_THROWS_WITH(infinite.number("x"), "g.json: /deep/x: expected a finite number, got inf");
