@@ -254,6 +254,7 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
         swarm.exemplar_[i * swarm.dimension_ + d] = static_cast<std::uint32_t>(e);
       }
     }
+    swarm.update_exemplar_offsets();
     const json& stall = read_array(member(s, "", "learning_stall"), "/learning_stall", swarm.size_);
     for (std::size_t i = 0; i < swarm.size_; ++i)
       swarm.learning_stall_[i] = read_count(stall[i], "/learning_stall/" + std::to_string(i));

@@ -148,6 +148,7 @@ Swarm::Swarm(Problem problem, Options options)
     if (use_cache_) space_size_ *= v.upper - v.lower + 1.0;
   }
   range_ = upper_ - lower_;
+  range_norm_ = range_.norm();
   velocity_limit_ = options_.velocity_clamp > 0.0 ? Eigen::VectorXd(options_.velocity_clamp * range_)
                                                   : Eigen::VectorXd::Constant(dimension_, kInf);
 
@@ -202,9 +203,11 @@ Swarm::Swarm(Problem problem, Options options)
   if (inertia_horizon_ > 0) records_.reserve(inertia_horizon_ + 1);  // no growth inside a run
   if (options_.velocity == VelocityRule::comprehensive_learning) {
     exemplar_.resize(size_ * dimension_);
+    exemplar_offset_.resize(size_ * dimension_);
     for (std::size_t i = 0; i < size_; ++i)  // own personal best until the first move draws
       std::fill_n(exemplar_.begin() + static_cast<std::ptrdiff_t>(i * dimension_), dimension_,
                   static_cast<std::uint32_t>(i));
+    update_exemplar_offsets();
     learning_stall_.assign(size_, 0);
     // CLPSO's learning probability: low for the first particles (mostly their own best), high for
     // the last (mostly others'), so the swarm holds both kinds of learners.
@@ -363,6 +366,8 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
   const auto own = static_cast<std::uint32_t>(i);
   if (size_ < 2) {
     std::fill_n(exemplar, dimension_, own);
+    std::size_t* offset = exemplar_offset_.data() + i * dimension_;
+    for (std::size_t d = 0; d < dimension_; ++d) offset[d] = d;  // own row, particle 0
     return;
   }
   const auto other = [&]() -> std::size_t {
@@ -389,6 +394,13 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
     }
   }
   if (!learns_from_others) exemplar[random.below(dimension_)] = tournament();
+  std::size_t* offset = exemplar_offset_.data() + i * dimension_;
+  for (std::size_t d = 0; d < dimension_; ++d) offset[d] = exemplar[d] * dimension_ + d;
+}
+
+void Swarm::update_exemplar_offsets() noexcept {
+  for (std::size_t k = 0; k < exemplar_.size(); ++k)
+    exemplar_offset_[k] = exemplar_[k] * dimension_ + k % dimension_;
 }
 
 void Swarm::move_particles() {
@@ -446,7 +458,10 @@ void Swarm::move_with(double w) {
   Random random = random_;
   detail::LaneRandom lanes(coefficient_words_);
   double* decoded = decoded_.data();
-  for (std::size_t i = 0; i < size_; ++i) {
+  // Locals, not members: the stores below go through memcpy, which may alias any member, so a
+  // member would be reloaded in every coordinate's iteration.
+  const std::size_t n = size_;
+  for (std::size_t i = 0; i < n; ++i) {
     const std::size_t l = local_best_[i];
     double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
     double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
@@ -477,12 +492,13 @@ void Swarm::move_with(double w) {
           draw_exemplars(i, random);
           learning_stall_[i] = 0;
         }
-        const std::uint32_t* exemplar = learning ? exemplar_.data() + i * n_dim : nullptr;
+        // exemplar_offset_: the exemplar's row offset plus d, kept with exemplar_.
+        const std::size_t* exemplar = learning ? exemplar_offset_.data() + i * n_dim : nullptr;
         // The attractor a_d: the own personal best, or for CLPSO the exemplar's (SPEC §5; Liang
         // et al. 2006). inertia and CLPSO: v = w·v + c1·r1·(a − x) + c2·r2·(l − x);
         // constriction: v = χ·(v + c1·r1·(a − x) + c2·r2·(l − x)). Two coordinates at a time,
         // r1 and r2 the halves of one two-lane draw.
-        const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d] * n_dim + d] : p[d]; };
+        const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d]] : p[d]; };
         const detail::F64x2 wv = {w, w}, c1v = {c1, c1}, c2v = {c2, c2};
         std::size_t d = 0;
         for (; d + 2 <= n_dim; d += 2) {
@@ -502,8 +518,8 @@ void Swarm::move_with(double w) {
             xb = above ? hi : xb;
             store2(v + d, outside ? detail::F64x2{0.0, 0.0} : vd);
             store2(x + d, xb);
-            batch[d * size_] = xb[0];
-            batch[(d + 1) * size_] = xb[1];
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
           } else if (bounds == BoundHandling::reflect) {
             detail::F64x2 xb = below ? lo + (lo - xd) : xd;
             xb = above ? hi - (xd - hi) : xb;
@@ -511,8 +527,8 @@ void Swarm::move_with(double w) {
             xb = xb > hi ? hi : xb;
             store2(v + d, outside ? -vd : vd);
             store2(x + d, xb);
-            batch[d * size_] = xb[0];
-            batch[(d + 1) * size_] = xb[1];
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
           } else {
             if ((outside[0] | outside[1]) == 0) [[likely]] {
               store2(v + d, vd);
@@ -521,8 +537,8 @@ void Swarm::move_with(double w) {
               for (std::size_t lane = 0; lane < 2; ++lane)  // in order: random redraws stay fixed
                 if (place(d + lane, raw[lane])) [[unlikely]] redraw(random, d + lane);
             }
-            batch[d * size_] = x[d];
-            batch[(d + 1) * size_] = x[d + 1];
+            batch[d * n] = x[d];
+            batch[(d + 1) * n] = x[d + 1];
           }
         }
         if (d < n_dim) {  // odd dimension: the first lane of one more draw
@@ -532,7 +548,7 @@ void Swarm::move_with(double w) {
           const double raw = constricted ? w * (v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]))
                                          : w * v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]);
           if (place(d, raw)) [[unlikely]] redraw(random, d);
-          batch[d * size_] = x[d];
+          batch[d * n] = x[d];
         }
         break;
       }
@@ -555,7 +571,7 @@ void Swarm::move_with(double w) {
         const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
         for (std::size_t d = 0; d < n_dim; ++d) {
           if (place(d, w * v[d] + offset[d] + scale * direction[d] * range[d])) [[unlikely]] redraw(random, d);
-          batch[d * size_] = x[d];
+          batch[d * n] = x[d];
         }
         break;
       }
@@ -661,6 +677,50 @@ void Swarm::update_bests() {
   if (options_.topology == Topology::adaptive_random && !improved) draw_adaptive_links();
 }
 
+// The record's diversity (record.hpp): mean distance to the centroid over the range's norm.
+// Plain loops over the contiguous rows, in exactly the summation order of the Eigen 3.4
+// expression it replaces (SSE2 packets of two), so that every record keeps its bits:
+//   centroid = positions.colwise().sum() / n: column pairs (d, d + 1) as two-lane sums, row 0
+//   first, then rows in groups of four added as ((a + b) + (c + d)) up to row (n − 1) & ~3,
+//   then the remaining rows one at a time; an odd last column is summed row by row.
+//   distance_i = sqrt(sum_d (x_id − c_d)²) and the sum of the distances: in index order.
+// tests/pso/test_record.cpp compares both forms bit for bit.
+double Swarm::diversity() noexcept {
+  const std::size_t n = size_, dim = dimension_;
+  const double* x = positions_.data();
+  double* c = centroid_.data();
+  const std::size_t grouped_end = (n - 1) & ~std::size_t{3};
+  std::size_t d = 0;
+  for (; d + 2 <= dim; d += 2) {
+    detail::F64x2 sum = load2(x + d);
+    std::size_t i = 1;
+    for (; i < grouped_end; i += 4)
+      sum = sum + ((load2(x + i * dim + d) + load2(x + (i + 1) * dim + d)) +
+                   (load2(x + (i + 2) * dim + d) + load2(x + (i + 3) * dim + d)));
+    for (; i < n; ++i) sum = sum + load2(x + i * dim + d);
+    store2(c + d, sum);
+  }
+  if (d < dim) {
+    double sum = x[d];
+    for (std::size_t i = 1; i < n; ++i) sum += x[i * dim + d];
+    c[d] = sum;
+  }
+  const double count = static_cast<double>(n);
+  for (d = 0; d < dim; ++d) c[d] /= count;
+
+  double spread = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* row = x + i * dim;
+    double sum_sq = 0.0;
+    for (std::size_t k = 0; k < dim; ++k) {
+      const double diff = row[k] - c[k];
+      sum_sq += diff * diff;
+    }
+    spread += std::sqrt(sum_sq);
+  }
+  return spread / count / range_norm_;
+}
+
 const IterationRecord& Swarm::step() {
   if (done()) throw std::logic_error("pso::Swarm::step: the run has ended (" +
                                      std::string(to_string(stop_reason_)) + ")");
@@ -683,9 +743,7 @@ const IterationRecord& Swarm::step() {
       ++count;
     }
   record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
-  centroid_ = positions_.colwise().sum().transpose() / static_cast<double>(size_);
-  const double spread = (positions_.rowwise() - centroid_.transpose()).rowwise().norm().sum();
-  record.diversity = spread / static_cast<double>(size_) / range_.norm();
+  record.diversity = diversity();
   record.inertia = last_inertia_;
   record.elapsed_s = elapsed_s();
   records_.push_back(record);

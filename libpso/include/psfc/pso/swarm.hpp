@@ -75,11 +75,13 @@ class Swarm {
   void update_bests();
   void draw_adaptive_links();
   void draw_exemplars(std::size_t particle, Random& random) noexcept;
+  void update_exemplar_offsets() noexcept;
   void add_link(std::size_t from, std::size_t to) noexcept;
   void compute_local_bests();
   double inertia_weight(std::size_t k) const noexcept;
   void check_stopping();
   double elapsed_s() const;
+  double diversity() noexcept;
 
   Problem problem_;
   Options options_;
@@ -89,6 +91,7 @@ class Swarm {
 
   // Internal box: integer dimensions span [lower − 0.5, upper + 0.5] (SPEC §5).
   Eigen::VectorXd lower_, upper_, range_, velocity_limit_;
+  double range_norm_ = 0.0;  // |range_|, the diversity's scale
   std::vector<char> is_integer_;
 
   // Particle-major (one contiguous row per particle), size_ × dimension_, internal coordinates.
@@ -115,6 +118,7 @@ class Swarm {
   // best dimension d of particle i learns from; learning_stall_[i] counts iterations without a
   // better personal best of i; learning_probability_[i] is Pc_i.
   std::vector<std::uint32_t> exemplar_;
+  std::vector<std::size_t> exemplar_offset_;  // exemplar_[k] · dimension_ + k mod dimension_
   std::vector<std::size_t> learning_stall_;
   std::vector<double> learning_probability_;
 
