@@ -12,6 +12,12 @@
 #include <string>
 #include <utility>
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+#define PSFC_PSO_AVX2_DISPATCH 1
+#else
+#define PSFC_PSO_AVX2_DISPATCH 0
+#endif
+
 namespace psfc::pso {
 namespace {
 
@@ -370,22 +376,24 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
     for (std::size_t d = 0; d < dimension_; ++d) offset[d] = d;  // own row, particle 0
     return;
   }
+  // Locals for the generator and the sizes: through the reference and the members, every draw
+  // stored and reloaded the generator state (the exemplar stores may alias neither the locals).
+  Random generator = random;
+  const std::size_t n = size_, dim = dimension_;
+  const double* fitness = personal_best_fitness_.data();
   const auto other = [&]() -> std::size_t {
-    const auto j = static_cast<std::size_t>(random.below(size_ - 1));
+    const auto j = static_cast<std::size_t>(generator.below(n - 1));
     return j >= i ? j + 1 : j;
   };
   const auto tournament = [&]() -> std::uint32_t {
     const std::size_t a = other(), b = other();
-    return static_cast<std::uint32_t>(personal_best_fitness_(static_cast<Eigen::Index>(b)) <
-                                              personal_best_fitness_(static_cast<Eigen::Index>(a))
-                                          ? b
-                                          : a);
+    return static_cast<std::uint32_t>(fitness[b] < fitness[a] ? b : a);
   };
   bool learns_from_others = false;
   const double pc = learning_probability_[i];
   double u1 = 0.0, u2 = 0.0;  // the halves of one draw serve two dimensions
-  for (std::size_t d = 0; d < dimension_; ++d) {
-    if (d % 2 == 0) random.uniform_pair(u1, u2);
+  for (std::size_t d = 0; d < dim; ++d) {
+    if (d % 2 == 0) generator.uniform_pair(u1, u2);
     if ((d % 2 == 0 ? u1 : u2) < pc) {
       exemplar[d] = tournament();
       learns_from_others = true;
@@ -393,9 +401,10 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
       exemplar[d] = own;
     }
   }
-  if (!learns_from_others) exemplar[random.below(dimension_)] = tournament();
-  std::size_t* offset = exemplar_offset_.data() + i * dimension_;
-  for (std::size_t d = 0; d < dimension_; ++d) offset[d] = exemplar[d] * dimension_ + d;
+  if (!learns_from_others) exemplar[generator.below(dim)] = tournament();
+  random = generator;
+  std::size_t* offset = exemplar_offset_.data() + i * dim;
+  for (std::size_t d = 0; d < dim; ++d) offset[d] = exemplar[d] * dim + d;
 }
 
 void Swarm::update_exemplar_offsets() noexcept {
@@ -425,9 +434,9 @@ void Swarm::move_particles() {
   // test of either (measured: the generic loop computed both rules' expressions and selected).
   const auto with_bounds = [&]<VelocityRule kRule>() {
     switch (options_.bounds) {
-      case BoundHandling::absorb: move_with<kRule, BoundHandling::absorb>(w); break;
-      case BoundHandling::reflect: move_with<kRule, BoundHandling::reflect>(w); break;
-      case BoundHandling::random: move_with<kRule, BoundHandling::random>(w); break;
+      case BoundHandling::absorb: dispatch_move<kRule, BoundHandling::absorb>(w); break;
+      case BoundHandling::reflect: dispatch_move<kRule, BoundHandling::reflect>(w); break;
+      case BoundHandling::random: dispatch_move<kRule, BoundHandling::random>(w); break;
     }
   };
   switch (options_.velocity) {
@@ -440,8 +449,30 @@ void Swarm::move_particles() {
   }
 }
 
+#if PSFC_PSO_AVX2_DISPATCH
+// The same loop compiled for AVX2 (VEX-encoded two-lane operations: three-operand forms need
+// none of SSE2's register copies). Each operation is the same IEEE operation on the same lanes,
+// and FMA is not enabled (nor contraction, -ffp-contract=off), so the results are bit-identical.
 template <VelocityRule kRule, BoundHandling kBounds>
-void Swarm::move_with(double w) {
+__attribute__((target("avx2"))) void Swarm::move_with_avx2(double w) {
+  move_with<kRule, kBounds>(w);
+}
+#endif
+
+template <VelocityRule kRule, BoundHandling kBounds>
+void Swarm::dispatch_move(double w) {
+#if PSFC_PSO_AVX2_DISPATCH
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  if (has_avx2) {
+    move_with_avx2<kRule, kBounds>(w);
+    return;
+  }
+#endif
+  move_with<kRule, kBounds>(w);
+}
+
+template <VelocityRule kRule, BoundHandling kBounds>
+inline __attribute__((always_inline)) void Swarm::move_with(double w) {
   const double c1 = cognitive_, c2 = social_;
 
   const std::size_t n_dim = dimension_;
@@ -708,8 +739,29 @@ double Swarm::diversity() noexcept {
   const double count = static_cast<double>(n);
   for (d = 0; d < dim; ++d) c[d] /= count;
 
+  // Four rows at a time, one per lane of two two-lane sums: each lane still adds its row's
+  // squares in index order, but the four dependency chains overlap.
   double spread = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double* r0 = x + i * dim;
+    const double* r1 = r0 + dim;
+    const double* r2 = r1 + dim;
+    const double* r3 = r2 + dim;
+    detail::F64x2 sum01 = {0.0, 0.0}, sum23 = {0.0, 0.0};
+    for (std::size_t k = 0; k < dim; ++k) {
+      const detail::F64x2 centre = {c[k], c[k]};
+      const detail::F64x2 diff01 = detail::F64x2{r0[k], r1[k]} - centre;
+      const detail::F64x2 diff23 = detail::F64x2{r2[k], r3[k]} - centre;
+      sum01 = sum01 + diff01 * diff01;
+      sum23 = sum23 + diff23 * diff23;
+    }
+    spread += std::sqrt(sum01[0]);
+    spread += std::sqrt(sum01[1]);
+    spread += std::sqrt(sum23[0]);
+    spread += std::sqrt(sum23[1]);
+  }
+  for (; i < n; ++i) {
     const double* row = x + i * dim;
     double sum_sq = 0.0;
     for (std::size_t k = 0; k < dim; ++k) {

@@ -71,6 +71,10 @@ class Swarm {
   void move_particles();
   template <VelocityRule kRule, BoundHandling kBounds>
   void move_with(double w);
+  template <VelocityRule kRule, BoundHandling kBounds>
+  void move_with_avx2(double w);  // x86-64 only: move_with compiled for AVX2
+  template <VelocityRule kRule, BoundHandling kBounds>
+  void dispatch_move(double w);
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
