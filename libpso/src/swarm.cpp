@@ -455,7 +455,7 @@ void Swarm::move_particles() {
 // and FMA is not enabled (nor contraction, -ffp-contract=off), so the results are bit-identical.
 template <VelocityRule kRule, BoundHandling kBounds>
 __attribute__((target("avx2"))) void Swarm::move_with_avx2(double w) {
-  move_with<kRule, kBounds>(w);
+  move_with<kRule, kBounds, true>(w);
 }
 #endif
 
@@ -471,7 +471,7 @@ void Swarm::dispatch_move(double w) {
   move_with<kRule, kBounds>(w);
 }
 
-template <VelocityRule kRule, BoundHandling kBounds>
+template <VelocityRule kRule, BoundHandling kBounds, bool kWide>
 inline __attribute__((always_inline)) void Swarm::move_with(double w) {
   const double c1 = cognitive_, c2 = social_;
 
@@ -532,6 +532,62 @@ inline __attribute__((always_inline)) void Swarm::move_with(double w) {
         const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d]] : p[d]; };
         const detail::F64x2 wv = {w, w}, c1v = {c1, c1}, c2v = {c2, c2};
         std::size_t d = 0;
+        if constexpr (kWide && bounds != BoundHandling::random) {
+          // Four coordinates at a time (AVX2): two two-lane draws, the first for d and d + 1,
+          // the second for d + 2 and d + 3, exactly as two rounds of the loop below; every lane
+          // is the same arithmetic as there. No helper functions: 256-bit values stay inside this
+          // AVX2-compiled body.
+          using F4 = double __attribute__((vector_size(32)));
+          using I4 = std::int64_t __attribute__((vector_size(32)));
+          using U4 = std::uint64_t __attribute__((vector_size(32)));
+          const F4 w4 = {w, w, w, w}, c14 = {c1, c1, c1, c1}, c24 = {c2, c2, c2, c2};
+          const F4 tiny = {kNegligibleVelocity, kNegligibleVelocity, kNegligibleVelocity, kNegligibleVelocity};
+          const F4 zero = {0.0, 0.0, 0.0, 0.0};
+          for (; d + 4 <= n_dim; d += 4) {
+            const detail::U64x2 b0 = lanes.next(), b1 = lanes.next();
+            const detail::F64x2 h0 = detail::LaneRandom::high_uniform(b0), l0 = detail::LaneRandom::low_uniform(b0);
+            const detail::F64x2 h1 = detail::LaneRandom::high_uniform(b1), l1 = detail::LaneRandom::low_uniform(b1);
+            const F4 r1 = {h0[0], h0[1], h1[0], h1[1]}, r2 = {l0[0], l0[1], l1[0], l1[1]};
+            F4 xv, vv, gv, lim, lo, hi;
+            std::memcpy(&xv, x + d, sizeof xv);
+            std::memcpy(&vv, v + d, sizeof vv);
+            std::memcpy(&gv, g + d, sizeof gv);
+            std::memcpy(&lim, limit + d, sizeof lim);
+            std::memcpy(&lo, lower + d, sizeof lo);
+            std::memcpy(&hi, upper + d, sizeof hi);
+            const F4 av = {attractor(d), attractor(d + 1), attractor(d + 2), attractor(d + 3)};
+            F4 vd = constricted ? w4 * (vv + c14 * r1 * (av - xv) + c24 * r2 * (gv - xv))
+                                : w4 * vv + c14 * r1 * (av - xv) + c24 * r2 * (gv - xv);
+            vd = vd > lim ? lim : vd;  // limited_velocity, lane by lane
+            vd = vd < -lim ? -lim : vd;
+            U4 bits;  // memcpy, not bit_cast: a 256-bit return value outside AVX changes the ABI
+            std::memcpy(&bits, &vd, sizeof bits);
+            bits &= 0x7fffffffffffffffULL;
+            F4 magnitude;
+            std::memcpy(&magnitude, &bits, sizeof bits);
+            vd = magnitude < tiny ? zero : vd;
+            const F4 xd = xv + vd;
+            const I4 below = xd < lo, above = xd > hi, outside = below | above;
+            F4 xb, vb;
+            if (bounds == BoundHandling::absorb) {
+              xb = below ? lo : xd;
+              xb = above ? hi : xb;
+              vb = outside ? zero : vd;
+            } else {
+              xb = below ? lo + (lo - xd) : xd;
+              xb = above ? hi - (xd - hi) : xb;
+              xb = xb < lo ? lo : xb;
+              xb = xb > hi ? hi : xb;
+              vb = outside ? -vd : vd;
+            }
+            std::memcpy(v + d, &vb, sizeof vb);
+            std::memcpy(x + d, &xb, sizeof xb);
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
+            batch[(d + 2) * n] = xb[2];
+            batch[(d + 3) * n] = xb[3];
+          }
+        }
         for (; d + 2 <= n_dim; d += 2) {
           const detail::U64x2 bits = lanes.next();
           const detail::F64x2 r1 = detail::LaneRandom::high_uniform(bits), r2 = detail::LaneRandom::low_uniform(bits);

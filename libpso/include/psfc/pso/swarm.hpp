@@ -69,7 +69,7 @@ class Swarm {
 
  private:
   void move_particles();
-  template <VelocityRule kRule, BoundHandling kBounds>
+  template <VelocityRule kRule, BoundHandling kBounds, bool kWide = false>
   void move_with(double w);
   template <VelocityRule kRule, BoundHandling kBounds>
   void move_with_avx2(double w);  // x86-64 only: move_with compiled for AVX2
