@@ -12,6 +12,12 @@
 #include <string>
 #include <utility>
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+#define PSFC_PSO_AVX2_DISPATCH 1
+#else
+#define PSFC_PSO_AVX2_DISPATCH 0
+#endif
+
 namespace psfc::pso {
 namespace {
 
@@ -148,6 +154,7 @@ Swarm::Swarm(Problem problem, Options options)
     if (use_cache_) space_size_ *= v.upper - v.lower + 1.0;
   }
   range_ = upper_ - lower_;
+  range_norm_ = range_.norm();
   velocity_limit_ = options_.velocity_clamp > 0.0 ? Eigen::VectorXd(options_.velocity_clamp * range_)
                                                   : Eigen::VectorXd::Constant(dimension_, kInf);
 
@@ -202,9 +209,11 @@ Swarm::Swarm(Problem problem, Options options)
   if (inertia_horizon_ > 0) records_.reserve(inertia_horizon_ + 1);  // no growth inside a run
   if (options_.velocity == VelocityRule::comprehensive_learning) {
     exemplar_.resize(size_ * dimension_);
+    exemplar_offset_.resize(size_ * dimension_);
     for (std::size_t i = 0; i < size_; ++i)  // own personal best until the first move draws
       std::fill_n(exemplar_.begin() + static_cast<std::ptrdiff_t>(i * dimension_), dimension_,
                   static_cast<std::uint32_t>(i));
+    update_exemplar_offsets();
     learning_stall_.assign(size_, 0);
     // CLPSO's learning probability: low for the first particles (mostly their own best), high for
     // the last (mostly others'), so the swarm holds both kinds of learners.
@@ -363,24 +372,28 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
   const auto own = static_cast<std::uint32_t>(i);
   if (size_ < 2) {
     std::fill_n(exemplar, dimension_, own);
+    std::size_t* offset = exemplar_offset_.data() + i * dimension_;
+    for (std::size_t d = 0; d < dimension_; ++d) offset[d] = d;  // own row, particle 0
     return;
   }
+  // Locals for the generator and the sizes: through the reference and the members, every draw
+  // stored and reloaded the generator state (the exemplar stores may alias neither the locals).
+  Random generator = random;
+  const std::size_t n = size_, dim = dimension_;
+  const double* fitness = personal_best_fitness_.data();
   const auto other = [&]() -> std::size_t {
-    const auto j = static_cast<std::size_t>(random.below(size_ - 1));
+    const auto j = static_cast<std::size_t>(generator.below(n - 1));
     return j >= i ? j + 1 : j;
   };
   const auto tournament = [&]() -> std::uint32_t {
     const std::size_t a = other(), b = other();
-    return static_cast<std::uint32_t>(personal_best_fitness_(static_cast<Eigen::Index>(b)) <
-                                              personal_best_fitness_(static_cast<Eigen::Index>(a))
-                                          ? b
-                                          : a);
+    return static_cast<std::uint32_t>(fitness[b] < fitness[a] ? b : a);
   };
   bool learns_from_others = false;
   const double pc = learning_probability_[i];
   double u1 = 0.0, u2 = 0.0;  // the halves of one draw serve two dimensions
-  for (std::size_t d = 0; d < dimension_; ++d) {
-    if (d % 2 == 0) random.uniform_pair(u1, u2);
+  for (std::size_t d = 0; d < dim; ++d) {
+    if (d % 2 == 0) generator.uniform_pair(u1, u2);
     if ((d % 2 == 0 ? u1 : u2) < pc) {
       exemplar[d] = tournament();
       learns_from_others = true;
@@ -388,7 +401,15 @@ void Swarm::draw_exemplars(std::size_t i, Random& random) noexcept {
       exemplar[d] = own;
     }
   }
-  if (!learns_from_others) exemplar[random.below(dimension_)] = tournament();
+  if (!learns_from_others) exemplar[generator.below(dim)] = tournament();
+  random = generator;
+  std::size_t* offset = exemplar_offset_.data() + i * dim;
+  for (std::size_t d = 0; d < dim; ++d) offset[d] = exemplar[d] * dim + d;
+}
+
+void Swarm::update_exemplar_offsets() noexcept {
+  for (std::size_t k = 0; k < exemplar_.size(); ++k)
+    exemplar_offset_[k] = exemplar_[k] * dimension_ + k % dimension_;
 }
 
 void Swarm::move_particles() {
@@ -413,9 +434,9 @@ void Swarm::move_particles() {
   // test of either (measured: the generic loop computed both rules' expressions and selected).
   const auto with_bounds = [&]<VelocityRule kRule>() {
     switch (options_.bounds) {
-      case BoundHandling::absorb: move_with<kRule, BoundHandling::absorb>(w); break;
-      case BoundHandling::reflect: move_with<kRule, BoundHandling::reflect>(w); break;
-      case BoundHandling::random: move_with<kRule, BoundHandling::random>(w); break;
+      case BoundHandling::absorb: dispatch_move<kRule, BoundHandling::absorb>(w); break;
+      case BoundHandling::reflect: dispatch_move<kRule, BoundHandling::reflect>(w); break;
+      case BoundHandling::random: dispatch_move<kRule, BoundHandling::random>(w); break;
     }
   };
   switch (options_.velocity) {
@@ -428,8 +449,30 @@ void Swarm::move_particles() {
   }
 }
 
+#if PSFC_PSO_AVX2_DISPATCH
+// The same loop compiled for AVX2 (VEX-encoded two-lane operations: three-operand forms need
+// none of SSE2's register copies). Each operation is the same IEEE operation on the same lanes,
+// and FMA is not enabled (nor contraction, -ffp-contract=off), so the results are bit-identical.
 template <VelocityRule kRule, BoundHandling kBounds>
-void Swarm::move_with(double w) {
+__attribute__((target("avx2"))) void Swarm::move_with_avx2(double w) {
+  move_with<kRule, kBounds, true>(w);
+}
+#endif
+
+template <VelocityRule kRule, BoundHandling kBounds>
+void Swarm::dispatch_move(double w) {
+#if PSFC_PSO_AVX2_DISPATCH
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  if (has_avx2) {
+    move_with_avx2<kRule, kBounds>(w);
+    return;
+  }
+#endif
+  move_with<kRule, kBounds>(w);
+}
+
+template <VelocityRule kRule, BoundHandling kBounds, bool kWide>
+inline __attribute__((always_inline)) void Swarm::move_with(double w) {
   const double c1 = cognitive_, c2 = social_;
 
   const std::size_t n_dim = dimension_;
@@ -446,7 +489,10 @@ void Swarm::move_with(double w) {
   Random random = random_;
   detail::LaneRandom lanes(coefficient_words_);
   double* decoded = decoded_.data();
-  for (std::size_t i = 0; i < size_; ++i) {
+  // Locals, not members: the stores below go through memcpy, which may alias any member, so a
+  // member would be reloaded in every coordinate's iteration.
+  const std::size_t n = size_;
+  for (std::size_t i = 0; i < n; ++i) {
     const std::size_t l = local_best_[i];
     double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
     double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
@@ -477,14 +523,71 @@ void Swarm::move_with(double w) {
           draw_exemplars(i, random);
           learning_stall_[i] = 0;
         }
-        const std::uint32_t* exemplar = learning ? exemplar_.data() + i * n_dim : nullptr;
+        // exemplar_offset_: the exemplar's row offset plus d, kept with exemplar_.
+        const std::size_t* exemplar = learning ? exemplar_offset_.data() + i * n_dim : nullptr;
         // The attractor a_d: the own personal best, or for CLPSO the exemplar's (SPEC §5; Liang
         // et al. 2006). inertia and CLPSO: v = w·v + c1·r1·(a − x) + c2·r2·(l − x);
         // constriction: v = χ·(v + c1·r1·(a − x) + c2·r2·(l − x)). Two coordinates at a time,
         // r1 and r2 the halves of one two-lane draw.
-        const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d] * n_dim + d] : p[d]; };
+        const auto attractor = [&](std::size_t d) { return learning ? personal_best[exemplar[d]] : p[d]; };
         const detail::F64x2 wv = {w, w}, c1v = {c1, c1}, c2v = {c2, c2};
         std::size_t d = 0;
+        if constexpr (kWide && bounds != BoundHandling::random) {
+          // Four coordinates at a time (AVX2): two two-lane draws, the first for d and d + 1,
+          // the second for d + 2 and d + 3, exactly as two rounds of the loop below; every lane
+          // is the same arithmetic as there. No helper functions: 256-bit values stay inside this
+          // AVX2-compiled body.
+          using F4 = double __attribute__((vector_size(32)));
+          using I4 = std::int64_t __attribute__((vector_size(32)));
+          using U4 = std::uint64_t __attribute__((vector_size(32)));
+          const F4 w4 = {w, w, w, w}, c14 = {c1, c1, c1, c1}, c24 = {c2, c2, c2, c2};
+          const F4 tiny = {kNegligibleVelocity, kNegligibleVelocity, kNegligibleVelocity, kNegligibleVelocity};
+          const F4 zero = {0.0, 0.0, 0.0, 0.0};
+          for (; d + 4 <= n_dim; d += 4) {
+            const detail::U64x2 b0 = lanes.next(), b1 = lanes.next();
+            const detail::F64x2 h0 = detail::LaneRandom::high_uniform(b0), l0 = detail::LaneRandom::low_uniform(b0);
+            const detail::F64x2 h1 = detail::LaneRandom::high_uniform(b1), l1 = detail::LaneRandom::low_uniform(b1);
+            const F4 r1 = {h0[0], h0[1], h1[0], h1[1]}, r2 = {l0[0], l0[1], l1[0], l1[1]};
+            F4 xv, vv, gv, lim, lo, hi;
+            std::memcpy(&xv, x + d, sizeof xv);
+            std::memcpy(&vv, v + d, sizeof vv);
+            std::memcpy(&gv, g + d, sizeof gv);
+            std::memcpy(&lim, limit + d, sizeof lim);
+            std::memcpy(&lo, lower + d, sizeof lo);
+            std::memcpy(&hi, upper + d, sizeof hi);
+            const F4 av = {attractor(d), attractor(d + 1), attractor(d + 2), attractor(d + 3)};
+            F4 vd = constricted ? w4 * (vv + c14 * r1 * (av - xv) + c24 * r2 * (gv - xv))
+                                : w4 * vv + c14 * r1 * (av - xv) + c24 * r2 * (gv - xv);
+            vd = vd > lim ? lim : vd;  // limited_velocity, lane by lane
+            vd = vd < -lim ? -lim : vd;
+            U4 bits;  // memcpy, not bit_cast: a 256-bit return value outside AVX changes the ABI
+            std::memcpy(&bits, &vd, sizeof bits);
+            bits &= 0x7fffffffffffffffULL;
+            F4 magnitude;
+            std::memcpy(&magnitude, &bits, sizeof bits);
+            vd = magnitude < tiny ? zero : vd;
+            const F4 xd = xv + vd;
+            const I4 below = xd < lo, above = xd > hi, outside = below | above;
+            F4 xb, vb;
+            if (bounds == BoundHandling::absorb) {
+              xb = below ? lo : xd;
+              xb = above ? hi : xb;
+              vb = outside ? zero : vd;
+            } else {
+              xb = below ? lo + (lo - xd) : xd;
+              xb = above ? hi - (xd - hi) : xb;
+              xb = xb < lo ? lo : xb;
+              xb = xb > hi ? hi : xb;
+              vb = outside ? -vd : vd;
+            }
+            std::memcpy(v + d, &vb, sizeof vb);
+            std::memcpy(x + d, &xb, sizeof xb);
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
+            batch[(d + 2) * n] = xb[2];
+            batch[(d + 3) * n] = xb[3];
+          }
+        }
         for (; d + 2 <= n_dim; d += 2) {
           const detail::U64x2 bits = lanes.next();
           const detail::F64x2 r1 = detail::LaneRandom::high_uniform(bits), r2 = detail::LaneRandom::low_uniform(bits);
@@ -502,8 +605,8 @@ void Swarm::move_with(double w) {
             xb = above ? hi : xb;
             store2(v + d, outside ? detail::F64x2{0.0, 0.0} : vd);
             store2(x + d, xb);
-            batch[d * size_] = xb[0];
-            batch[(d + 1) * size_] = xb[1];
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
           } else if (bounds == BoundHandling::reflect) {
             detail::F64x2 xb = below ? lo + (lo - xd) : xd;
             xb = above ? hi - (xd - hi) : xb;
@@ -511,8 +614,8 @@ void Swarm::move_with(double w) {
             xb = xb > hi ? hi : xb;
             store2(v + d, outside ? -vd : vd);
             store2(x + d, xb);
-            batch[d * size_] = xb[0];
-            batch[(d + 1) * size_] = xb[1];
+            batch[d * n] = xb[0];
+            batch[(d + 1) * n] = xb[1];
           } else {
             if ((outside[0] | outside[1]) == 0) [[likely]] {
               store2(v + d, vd);
@@ -521,8 +624,8 @@ void Swarm::move_with(double w) {
               for (std::size_t lane = 0; lane < 2; ++lane)  // in order: random redraws stay fixed
                 if (place(d + lane, raw[lane])) [[unlikely]] redraw(random, d + lane);
             }
-            batch[d * size_] = x[d];
-            batch[(d + 1) * size_] = x[d + 1];
+            batch[d * n] = x[d];
+            batch[(d + 1) * n] = x[d + 1];
           }
         }
         if (d < n_dim) {  // odd dimension: the first lane of one more draw
@@ -532,7 +635,7 @@ void Swarm::move_with(double w) {
           const double raw = constricted ? w * (v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]))
                                          : w * v[d] + c1 * r1 * (a - x[d]) + c2 * r2 * (g[d] - x[d]);
           if (place(d, raw)) [[unlikely]] redraw(random, d);
-          batch[d * size_] = x[d];
+          batch[d * n] = x[d];
         }
         break;
       }
@@ -555,7 +658,7 @@ void Swarm::move_with(double w) {
         const double scale = dir_sq > 0.0 ? radius / std::sqrt(dir_sq) : 0.0;
         for (std::size_t d = 0; d < n_dim; ++d) {
           if (place(d, w * v[d] + offset[d] + scale * direction[d] * range[d])) [[unlikely]] redraw(random, d);
-          batch[d * size_] = x[d];
+          batch[d * n] = x[d];
         }
         break;
       }
@@ -661,6 +764,71 @@ void Swarm::update_bests() {
   if (options_.topology == Topology::adaptive_random && !improved) draw_adaptive_links();
 }
 
+// The record's diversity (record.hpp): mean distance to the centroid over the range's norm.
+// Plain loops over the contiguous rows, in exactly the summation order of the Eigen 3.4
+// expression it replaces (SSE2 packets of two), so that every record keeps its bits:
+//   centroid = positions.colwise().sum() / n: column pairs (d, d + 1) as two-lane sums, row 0
+//   first, then rows in groups of four added as ((a + b) + (c + d)) up to row (n − 1) & ~3,
+//   then the remaining rows one at a time; an odd last column is summed row by row.
+//   distance_i = sqrt(sum_d (x_id − c_d)²) and the sum of the distances: in index order.
+// tests/pso/test_record.cpp compares both forms bit for bit.
+double Swarm::diversity() noexcept {
+  const std::size_t n = size_, dim = dimension_;
+  const double* x = positions_.data();
+  double* c = centroid_.data();
+  const std::size_t grouped_end = (n - 1) & ~std::size_t{3};
+  std::size_t d = 0;
+  for (; d + 2 <= dim; d += 2) {
+    detail::F64x2 sum = load2(x + d);
+    std::size_t i = 1;
+    for (; i < grouped_end; i += 4)
+      sum = sum + ((load2(x + i * dim + d) + load2(x + (i + 1) * dim + d)) +
+                   (load2(x + (i + 2) * dim + d) + load2(x + (i + 3) * dim + d)));
+    for (; i < n; ++i) sum = sum + load2(x + i * dim + d);
+    store2(c + d, sum);
+  }
+  if (d < dim) {
+    double sum = x[d];
+    for (std::size_t i = 1; i < n; ++i) sum += x[i * dim + d];
+    c[d] = sum;
+  }
+  const double count = static_cast<double>(n);
+  for (d = 0; d < dim; ++d) c[d] /= count;
+
+  // Four rows at a time, one per lane of two two-lane sums: each lane still adds its row's
+  // squares in index order, but the four dependency chains overlap.
+  double spread = 0.0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double* r0 = x + i * dim;
+    const double* r1 = r0 + dim;
+    const double* r2 = r1 + dim;
+    const double* r3 = r2 + dim;
+    detail::F64x2 sum01 = {0.0, 0.0}, sum23 = {0.0, 0.0};
+    for (std::size_t k = 0; k < dim; ++k) {
+      const detail::F64x2 centre = {c[k], c[k]};
+      const detail::F64x2 diff01 = detail::F64x2{r0[k], r1[k]} - centre;
+      const detail::F64x2 diff23 = detail::F64x2{r2[k], r3[k]} - centre;
+      sum01 = sum01 + diff01 * diff01;
+      sum23 = sum23 + diff23 * diff23;
+    }
+    spread += std::sqrt(sum01[0]);
+    spread += std::sqrt(sum01[1]);
+    spread += std::sqrt(sum23[0]);
+    spread += std::sqrt(sum23[1]);
+  }
+  for (; i < n; ++i) {
+    const double* row = x + i * dim;
+    double sum_sq = 0.0;
+    for (std::size_t k = 0; k < dim; ++k) {
+      const double diff = row[k] - c[k];
+      sum_sq += diff * diff;
+    }
+    spread += std::sqrt(sum_sq);
+  }
+  return spread / count / range_norm_;
+}
+
 const IterationRecord& Swarm::step() {
   if (done()) throw std::logic_error("pso::Swarm::step: the run has ended (" +
                                      std::string(to_string(stop_reason_)) + ")");
@@ -683,9 +851,7 @@ const IterationRecord& Swarm::step() {
       ++count;
     }
   record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;
-  centroid_ = positions_.colwise().sum().transpose() / static_cast<double>(size_);
-  const double spread = (positions_.rowwise() - centroid_.transpose()).rowwise().norm().sum();
-  record.diversity = spread / static_cast<double>(size_) / range_.norm();
+  record.diversity = diversity();
   record.inertia = last_inertia_;
   record.elapsed_s = elapsed_s();
   records_.push_back(record);
