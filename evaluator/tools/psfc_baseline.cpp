@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_line.hpp"
+
 #include "psfc_baseline_functions.hpp"
 
 int main(int argc, char** argv) {
@@ -13,19 +15,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   psfc::baseline::FunctionsOptions functions;
   CLI::App* functions_command = psfc::baseline::add_functions_command(app, functions);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    // One line with the reason and one usage line; status 2 as every psfc tool.
-    std::cerr << "psfc-baseline: " << e.what() << "\n"
-              << "usage: psfc-baseline functions [--budget N] [--swarm N] [--seeds N] [--json] "
-                 "[--functions NAME...] [--dims N...] [--methods NAME...] (see --help)\n";
-    return 2;
-  }
+  if (const auto status = psfc::tools::parse_command_line(
+          app, argc, argv, "psfc-baseline",
+          "usage: psfc-baseline functions [--budget N] [--swarm N] [--seeds N] [--json] "
+          "[--functions NAME...] [--dims N...] [--methods NAME...] (see --help)"))
+    return *status;
   try {
     if (functions_command->parsed()) return psfc::baseline::run_functions(functions);
   } catch (const std::exception& e) {

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "command_line.hpp"
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/json_input.hpp"
@@ -155,7 +157,9 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "minimum time per single-thread measurement [s]")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--batch-rows", batch_rows, "particles per batch in the speed-up measurement")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--repeats", repeats, "batch evaluations per thread count (the best counts)")->capture_default_str()->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = psfc::tools::parse_command_line(
+          app, argc, argv, "psfc-bench", "usage: psfc-bench [--fields DIR] [--json] [--seconds S] [--batch-rows N] [--repeats N] (see --help)"))
+    return *status;
 
   try {
     std::vector<std::shared_ptr<const eval::World>> worlds;

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "command_line.hpp"
 #include <nlohmann/json.hpp>
 
 #include "pictures.hpp"
@@ -148,16 +150,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", args.json, "one JSON object: fields (field, fitness, time, way, coll, wall, reached), total");
   app.add_option("--pictures", args.pictures, "write DIR/<field>-path.png and DIR/<field>-weights.png");
   app.add_option("--threads", args.threads, "OpenMP threads, 0 = all")->check(CLI::NonNegativeNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "psfc-eval: " << e.what() << "\n" << kUsage << "\n";
-    return 2;
-  }
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;
   try {
     return run(args);
   } catch (const CLI::ValidationError& e) {

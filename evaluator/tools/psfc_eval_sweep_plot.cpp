@@ -23,6 +23,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_line.hpp"
+
 namespace {
 
 constexpr std::array<const char*, 4> kWeights = {"c1", "c2", "c3", "c4"};
@@ -188,14 +190,9 @@ int main(int argc, char** argv) {
   app.add_option("csv", csv, "sweep CSV with columns c1,c2,c3,c4,time,way,coll,wall")->required()->check(CLI::ExistingFile);
   app.add_option("png", png, "PNG to write")->required();
   app.add_option("--title", title, "title line");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "psfc-sweep-plot: " << e.what() << "\nusage: psfc-sweep-plot SWEEP.csv OUT.png [--title TEXT]\n";
-    return 2;
-  }
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-sweep-plot",
+                                                          "usage: psfc-sweep-plot SWEEP.csv OUT.png [--title TEXT]"))
+    return *status;
   try {
     plot(read_csv(csv), title, png);
   } catch (const std::exception& e) {

@@ -19,6 +19,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "command_line.hpp"
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/controller.hpp"
@@ -406,16 +408,7 @@ int main(int argc, char** argv) {
   app.add_option("--resume", args.resume, "continue from a checkpoint written on SIGINT/SIGTERM")
       ->check(CLI::ExistingFile);
   app.add_flag("--quiet,-q", args.quiet, "no progress and no summary, only errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "psfc-optimize: " << e.what() << "\n" << kUsage << "\n";
-    return 2;
-  }
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-optimize", kUsage)) return *status;
   if (seed) args.seed = static_cast<std::uint64_t>(*seed);
   try {
     return run(args);

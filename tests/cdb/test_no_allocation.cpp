@@ -2,28 +2,12 @@
 // and Controller::step on varied percepts.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "../counting_new.hpp"
+
 #include <random>
 #include <vector>
 
 #include "psfc/cdb/cdb.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace psfc::cdb;
 
@@ -44,11 +28,11 @@ TEST_CASE("Controller::command and step do not allocate", "[controller][allocati
   product.t_norm = TNorm::product;
   const Controller product_controller(product);
   // The counter works: a vector allocates.
-  const long before_check = g_allocations.load();
+  const long before_check = psfc::test::allocation_count();
   { std::vector<int> v(10); (void)v; }
-  REQUIRE(g_allocations.load() > before_check);
+  REQUIRE(psfc::test::allocation_count() > before_check);
 
-  const long before = g_allocations.load();
+  const long before = psfc::test::allocation_count();
   double sink = 0.0;
   for (const auto& p : percepts) {
     sink += controller.command(p).v_mps;
@@ -56,7 +40,7 @@ TEST_CASE("Controller::command and step do not allocate", "[controller][allocati
     sink += controller.step(p).weights[3];
     sink += controller.summary(p).inputs.d_goal_m;
   }
-  const long after = g_allocations.load();
+  const long after = psfc::test::allocation_count();
   CHECK(after - before == 0);
   CHECK(sink != 0.0);
 }

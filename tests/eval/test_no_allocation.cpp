@@ -2,28 +2,11 @@
 // rollouts of different lengths (the count must not grow with the steps).
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "../counting_new.hpp"
 
 #include "psfc/cdb/controller.hpp"
 #include "psfc/eval/rollout.hpp"
 #include "rollout_helpers.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace psfc::eval;
 
@@ -33,16 +16,16 @@ TEST_CASE("rollout without a recording allocates nothing", "[rollout][allocation
   RolloutOptions noisy;
   noisy.noise.std_m = 0.02;
   long steps = 0;
-  const long before = g_allocations.load();
+  const long before = psfc::test::allocation_count();
   for (const auto& w : worlds) {
     steps += rollout(*w, sfcr).steps;
     steps += rollout(*w, sfcr, noisy).steps;
   }
-  CHECK(g_allocations.load() - before == 0);
+  CHECK(psfc::test::allocation_count() - before == 0);
   CHECK(steps > 5000);  // the loop did run real rollouts
   // The counter works: a recording allocates.
   Recording rec;
-  const long mid = g_allocations.load();
+  const long mid = psfc::test::allocation_count();
   (void)rollout(*worlds[0], sfcr, {}, &rec);
-  CHECK(g_allocations.load() > mid);
+  CHECK(psfc::test::allocation_count() > mid);
 }
