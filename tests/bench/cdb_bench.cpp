@@ -17,6 +17,7 @@
 
 #include "psfc/cdb/cdb.hpp"
 #include "toy_world.hpp"
+#include "random_percept.hpp"
 
 using namespace psfc::cdb;
 
@@ -46,18 +47,10 @@ std::vector<Percept> make_percepts() {
     }
   }
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> near(0.1, 1.5), any(0.1, 5.0), pos(0, 10), ang(-3.14, 3.14);
+  std::uniform_real_distribution<double> near(0.1, 1.5), any(0.1, 5.0);
   std::bernoulli_distribution pick(0.5);
-  for (int i = 0; i < 1000; ++i) {
-    Percept p{};
-    for (auto& s : p.sonar_m) s = pick(rng) ? near(rng) : any(rng);
-    p.x_m = pos(rng);
-    p.y_m = pos(rng);
-    p.heading_rad = ang(rng);
-    p.target_x_m = pos(rng);
-    p.target_y_m = pos(rng);
-    out.push_back(p);
-  }
+  for (int i = 0; i < 1000; ++i)
+    out.push_back(psfc::test::random_percept(rng, [&](auto& g) { return pick(g) ? near(g) : any(g); }, {0, 10, 3.14}));
   return out;
 }
 

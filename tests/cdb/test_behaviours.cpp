@@ -7,6 +7,7 @@
 
 #include "psfc/cdb/cdb.hpp"
 #include "toy_world.hpp"
+#include "random_percept.hpp"
 
 using namespace psfc::cdb;
 constexpr double pi = std::numbers::pi;
@@ -159,18 +160,12 @@ TEST_CASE("lwall holds 0.5 m: no turn at the reference and turns back otherwise"
 
 TEST_CASE("rwall mirrors lwall exactly on mirrored percepts", "[behaviours][wall]") {
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> range(0.1, 1.2), pos(-2, 2), ang(-pi, pi);
+  std::uniform_real_distribution<double> range(0.1, 1.2);
   for (TNorm t : {TNorm::min, TNorm::product}) {
     BehaviourParams params;
     params.t_norm = t;
     for (int i = 0; i < 2000; ++i) {
-      Percept p{};
-      for (auto& s : p.sonar_m) s = range(rng);
-      p.x_m = pos(rng);
-      p.y_m = pos(rng);
-      p.heading_rad = ang(rng);
-      p.target_x_m = pos(rng);
-      p.target_y_m = pos(rng);
+      const Percept p = psfc::test::random_percept(rng, [&](auto& g) { return range(g); }, {-2, 2, pi});
       const Percept q = mirrored(p);
       const BehaviourInputs a = behaviour_inputs(p, context_inputs(p));
       const BehaviourInputs b = behaviour_inputs(q, context_inputs(q));

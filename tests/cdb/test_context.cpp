@@ -7,6 +7,7 @@
 #include <random>
 
 #include "psfc/cdb/cdb.hpp"
+#include "random_percept.hpp"
 
 using namespace psfc::cdb;
 constexpr double pi = std::numbers::pi;
@@ -74,15 +75,9 @@ TEST_CASE("sonars_read lists bearings -112.5..112.5 deg", "[context]") {
 TEST_CASE("the sonars outside sonars_read never change the command", "[context][controller]") {
   const Controller controller(sfcr());
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> range(0.1, 5.0), pos(-3.0, 3.0), ang(-pi, pi);
+  std::uniform_real_distribution<double> range(0.1, 5.0);
   for (int i = 0; i < 500; ++i) {
-    Percept p{};
-    for (auto& s : p.sonar_m) s = range(rng);
-    p.x_m = pos(rng);
-    p.y_m = pos(rng);
-    p.heading_rad = ang(rng);
-    p.target_x_m = pos(rng);
-    p.target_y_m = pos(rng);
+    const Percept p = psfc::test::random_percept(rng, [&](auto& g) { return range(g); }, {-3.0, 3.0, pi});
     Percept q = p;
     for (int k = 0; k < kSonarCount; ++k) {
       if (!sonars_read()[k]) q.sonar_m[k] = range(rng);

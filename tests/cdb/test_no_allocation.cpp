@@ -8,21 +8,15 @@
 #include <vector>
 
 #include "psfc/cdb/cdb.hpp"
+#include "random_percept.hpp"
 
 using namespace psfc::cdb;
 
 TEST_CASE("Controller::command and step do not allocate", "[controller][allocation]") {
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> range(0.1, 1.5), pos(-3, 3), ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> range(0.1, 1.5);
   std::vector<Percept> percepts(2000);
-  for (auto& p : percepts) {
-    for (auto& s : p.sonar_m) s = range(rng);
-    p.x_m = pos(rng);
-    p.y_m = pos(rng);
-    p.heading_rad = ang(rng);
-    p.target_x_m = pos(rng);
-    p.target_y_m = pos(rng);
-  }
+  for (auto& p : percepts) p = psfc::test::random_percept(rng, [&](auto& g) { return range(g); }, {-3, 3, 3.2});
   const Controller controller(sfcr());
   RuleTable product = sfcr();
   product.t_norm = TNorm::product;

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "psfc/cdb/cdb.hpp"
+#include "random_percept.hpp"
 
 using namespace psfc::cdb;
 constexpr double pi = std::numbers::pi;
@@ -17,16 +18,10 @@ Percept free_space_percept() {
   return p;
 }
 Percept random_percept(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> range(0.1, 1.6), far(0.1, 5.0), pos(-3.0, 3.0), ang(-pi, pi);
+  // Half the sonars near the context breakpoints, half anywhere in range.
+  std::uniform_real_distribution<double> range(0.1, 1.6), far(0.1, 5.0);
   std::bernoulli_distribution pick(0.5);
-  Percept p{};
-  for (auto& s : p.sonar_m) s = pick(rng) ? range(rng) : far(rng);
-  p.x_m = pos(rng);
-  p.y_m = pos(rng);
-  p.heading_rad = ang(rng);
-  p.target_x_m = pos(rng);
-  p.target_y_m = pos(rng);
-  return p;
+  return psfc::test::random_percept(rng, [&](auto& g) { return pick(g) ? range(g) : far(g); }, {-3.0, 3.0, pi});
 }
 }  // namespace
 
