@@ -30,6 +30,7 @@
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/experiment.hpp"
 #include "psfc/pso/pso.hpp"
+#include "checkpoint.hpp"
 #include "progress.hpp"
 #include "stage_objective.hpp"
 #include "tool_info.hpp"
@@ -43,8 +44,6 @@ namespace pso = psfc::pso;
 namespace tools = psfc::tools;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kCheckpointFormat = "psfc-checkpoint";
-constexpr int kCheckpointVersion = 1;
 constexpr const char* kUsage =
     "usage: psfc-optimize EXPERIMENT.json [--seed N] [--threads N] [--output TABLE] [--log CSV] "
     "[--resume CHECKPOINT] [--quiet] (see --help)";
@@ -114,42 +113,6 @@ void write_outputs(const fs::path& path, const std::string& text) {
   cdb::write_file_atomically(path, text);
 }
 
-struct Checkpoint {
-  std::size_t stage = 0;
-  nlohmann::json swarm;  // null: the stage starts fresh
-  cdb::RuleTable table;
-  nlohmann::json stages_done = nlohmann::json::array();
-  std::string log;
-  double elapsed_s = 0.0;
-};
-
-Checkpoint read_checkpoint(const fs::path& path, const eval::Experiment& e) {
-  const nlohmann::json doc = cdb::read_json_file(path);
-  const std::string file = path.string();
-  cdb::JsonObjectReader r(doc, file);
-  if (r.string("format") != kCheckpointFormat) r.fail("format", std::string("expected \"") + kCheckpointFormat + "\"");
-  r.integer("version", kCheckpointVersion, kCheckpointVersion);
-  (void)r.string("experiment");
-  const std::string hash = r.string("experiment_hash");
-  if (hash != e.hash) {
-    r.fail("experiment_hash", "this checkpoint belongs to another experiment (or other seed or fields): " +
-                                  hash + ", but " + e.file.string() + " with these options is " + e.hash);
-  }
-  Checkpoint c;
-  c.stage = static_cast<std::size_t>(r.integer("stage", 0, static_cast<int>(e.stages.size()) - 1));
-  c.swarm = r.value("swarm");
-  if (!c.swarm.is_null() && !c.swarm.is_object()) r.fail("swarm", "expected a swarm state object or null");
-  c.table = cdb::rule_table_from_json(r.value("table"), file);
-  c.stages_done = r.value("stages_done");
-  if (!c.stages_done.is_array() || c.stages_done.size() != c.stage) {
-    r.fail("stages_done", "expected an array with one entry per finished stage");
-  }
-  c.log = r.string("log");
-  c.elapsed_s = r.number("elapsed_s", cdb::kNonNegative);
-  r.finish();
-  return c;
-}
-
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" '\"\\$`") == std::string::npos) return s;
   std::string out = "'";
@@ -167,8 +130,8 @@ int run(const Args& args) {
   eval::Experiment e = eval::load_experiment(args.experiment, overrides);
   if (!args.output.empty()) e.output.table = args.output;
   if (!args.log.empty()) e.output.log = args.log;
-  std::optional<Checkpoint> checkpoint;
-  if (!args.resume.empty()) checkpoint = read_checkpoint(args.resume, e);
+  std::optional<tools::Checkpoint> checkpoint;
+  if (!args.resume.empty()) checkpoint = tools::read_checkpoint(args.resume, e);
   tools::WorldCache worlds;
   std::vector<std::vector<tools::WorldPtr>> stage_worlds;
   for (const eval::Stage& s : e.stages) stage_worlds.push_back(worlds.get(s.field_files));
@@ -208,8 +171,8 @@ int run(const Args& args) {
 
   auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   auto write_checkpoint = [&](std::size_t stage, const nlohmann::json& swarm_state) {
-    const nlohmann::json c = {{"format", kCheckpointFormat},
-                              {"version", kCheckpointVersion},
+    const nlohmann::json c = {{"format", tools::kCheckpointFormat},
+                              {"version", tools::kCheckpointVersion},
                               {"experiment", e.file.string()},
                               {"experiment_hash", e.hash},
                               {"stage", stage},
