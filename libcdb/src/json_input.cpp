@@ -21,6 +21,31 @@ namespace {
 
 std::string shown_path(const std::string& pointer) { return pointer.empty() ? "(root)" : pointer; }
 
+// Control characters (a key or value holding a newline, say) are shown escaped, so that a
+// message is always one line; with `ascii_only`, bytes beyond ASCII too (raw file bytes that
+// may not be UTF-8).
+std::string one_line(std::string_view text, bool ascii_only = false) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n') {
+      out += "\\n";
+    } else if (ch == '\r') {
+      out += "\\r";
+    } else if (ch == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7f || (ascii_only && byte >= 0x80)) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
+      out += hex;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 std::string in_quotes(std::string_view s) {
   std::string out(1, '"');
   out.append(s);
@@ -53,10 +78,13 @@ std::string describe_limits(const NumberLimits& limits) {
   return "a finite number";
 }
 
-// Tracks where the parser is, so that a duplicate key can be reported with its JSON pointer.
-struct DuplicateKeyCheck {
+// Tracks where the parser is, so that a duplicate key, a syntax error or a number out of
+// range can be reported with its JSON pointer, and so that absurd nesting is refused before
+// it costs memory (each level's pointer is a string as long as the depth).
+struct ParsePosition {
   struct Frame {
     bool is_array = false;
+    bool key_pending = false;     // a key was read, its value not yet (objects)
     std::size_t index = 0;        // next element index (arrays)
     std::string key;              // last key read (objects)
     std::set<std::string> keys;   // keys seen (objects)
@@ -71,14 +99,30 @@ struct DuplicateKeyCheck {
     return top.is_array ? json_pointer_append(top.pointer, top.index)
                         : json_pointer_append(top.pointer, top.key);
   }
+  // The value the parser is reading: the array element or the member whose key it has read,
+  // else the innermost open container.
+  std::string where() const {
+    if (frames.empty()) return "";
+    const Frame& top = frames.back();
+    return top.is_array || top.key_pending ? child_pointer() : top.pointer;
+  }
   void element_done() {
-    if (!frames.empty() && frames.back().is_array) ++frames.back().index;
+    if (frames.empty()) return;
+    if (frames.back().is_array) {
+      ++frames.back().index;
+    } else {
+      frames.back().key_pending = false;
+    }
   }
   bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
     switch (event) {
       case E::object_start:
       case E::array_start: {
+        if (frames.size() >= kMaxJsonDepth) {
+          throw InputError(file, child_pointer(),
+                           "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+        }
         Frame frame;
         frame.is_array = event == E::array_start;
         frame.pointer = child_pointer();
@@ -93,6 +137,7 @@ struct DuplicateKeyCheck {
       case E::key: {
         Frame& top = frames.back();
         top.key = parsed.get<std::string>();
+        top.key_pending = true;
         if (!top.keys.insert(top.key).second) {
           throw InputError(file, json_pointer_append(top.pointer, top.key),
                            "key " + in_quotes(top.key) + " is given twice in the same object");
@@ -107,10 +152,17 @@ struct DuplicateKeyCheck {
   }
 };
 
+// nlohmann's what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
+// keep the part a person needs.
+std::string without_exception_id(const std::string& what) {
+  const auto at = what.find("] ");
+  return at == std::string::npos ? what : what.substr(at + 2);
+}
+
 }  // namespace
 
 InputError::InputError(std::string file, std::string json_path, std::string message)
-    : std::runtime_error(file + ": " + shown_path(json_path) + ": " + message),
+    : std::runtime_error(one_line(file + ": " + shown_path(json_path) + ": " + message)),
       file_(std::move(file)),
       json_path_(std::move(json_path)),
       message_(std::move(message)) {}
@@ -151,17 +203,21 @@ std::string json_type_name(const nlohmann::json& value) {
 }
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& file) {
-  DuplicateKeyCheck check;
-  check.file = file;
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    throw InputError(file, "", "the file is empty (expected a JSON object)");
+  }
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    throw InputError(file, "", "not a JSON text file (a NUL byte at offset " + std::to_string(nul) + ")");
+  }
+  ParsePosition position;
+  position.file = file;
   try {
-    return nlohmann::json::parse(text.begin(), text.end(), std::ref(check));
+    return nlohmann::json::parse(text.begin(), text.end(), std::ref(position));
   } catch (const nlohmann::json::parse_error& e) {
-    // what() is "[json.exception.parse_error.101] parse error at line L, column C: ...";
-    // keep the part a person needs.
-    std::string message = e.what();
-    const auto at = message.find("] ");
-    if (at != std::string::npos) message = message.substr(at + 2);
-    throw InputError(file, "", message);
+    throw InputError(file, position.where(), one_line(without_exception_id(e.what()), true));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999): "number overflow parsing '1e999'".
+    throw InputError(file, position.where(), "expected a finite number: " + one_line(without_exception_id(e.what()), true));
   }
 }
 

@@ -27,7 +27,8 @@
 namespace psfc::cdb {
 
 // A fault in an input file. what() is "FILE: JSON_PATH: message"; the path is a JSON pointer
-// (RFC 6901, "/bbcs/0/codes/obs/2"), shown as "(root)" for the document itself.
+// (RFC 6901, "/bbcs/0/codes/obs/2"), shown as "(root)" for the document itself. what() is one
+// line: control characters in any part (a key holding a newline) are shown escaped ("\n").
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string json_path, std::string message);
@@ -41,8 +42,13 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+// Deepest nesting of arrays and objects the reader accepts (no project file needs more than 5).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
 // Reads and parses a JSON file. A missing file, a directory, an unreadable file, a parse error
-// (reported with line and column) or a key given twice in one object give InputError.
+// (reported with line and column, at the JSON path the parser had reached), a number beyond
+// the range of a double (1e999), nesting deeper than kMaxJsonDepth or a key given twice in one
+// object give InputError.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Parses JSON text with the same checks; `file` only names the source in errors.
