@@ -35,6 +35,18 @@ fs::path relative_to(const fs::path& file, const std::string& entry) {
   return p.is_absolute() ? p : (file.parent_path() / p).lexically_normal();
 }
 
+// Runs `read` on a file the experiment refers to (a field, stage or base table) and reports its
+// faults at the referring entry too: "exp.json: /fields/0: in f.json: /start: ...", so the
+// message names the file the user gave to the tool as well as the one at fault.
+template <class Read>
+auto referred(const std::string& file, const std::string& at, Read&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    throw InputError(file, at, "in " + e.file() + ": " + (e.json_path().empty() ? "(root)" : e.json_path()) + ": " + e.message());
+  }
+}
+
 std::size_t count_or(JsonObjectReader& r, std::string_view key, std::size_t fallback, int min) {
   return static_cast<std::size_t>(r.integer_or(key, static_cast<int>(fallback), min));
 }
@@ -119,10 +131,14 @@ std::vector<fs::path> read_fields(JsonObjectReader& r, const fs::path& file,
       throw InputError(r.file(), at, "expected a field file name (a string), got " + cdb::json_type_name(list[i]));
     }
     const fs::path p = relative_to(file, list[i].get<std::string>());
+    if (fs::is_directory(p)) throw InputError(r.file(), at, "expected a field file, got a directory: " + p.string());
     if (!fs::is_regular_file(p)) throw InputError(r.file(), at, "no such field file: " + p.string());
-    (void)load_field(p);  // validates; throws InputError naming the field file
+    contents.push_back(referred(r.file(), at, [&] {
+      nlohmann::json doc = cdb::read_json_file(p);
+      (void)field_from_json(doc, p.string());  // validates
+      return doc;
+    }));
     out.push_back(p);
-    contents.push_back(cdb::read_json_file(p));
   }
   return out;
 }
@@ -131,10 +147,11 @@ cdb::RuleTable read_base(const std::string& base, const fs::path& file, JsonObje
   const auto names = cdb::named_table_names();
   if (std::find(names.begin(), names.end(), base) != names.end()) return cdb::named_table(base);
   const fs::path p = relative_to(file, base);
+  if (fs::is_directory(p)) r.fail("base", "expected \"sfcr\" or a rule-table file, got a directory: " + p.string());
   if (!fs::is_regular_file(p)) {
     r.fail("base", "expected \"sfcr\" or a rule-table file, no such file: " + p.string());
   }
-  return cdb::load_rule_table(p);
+  return referred(r.file(), r.pointer("base"), [&] { return cdb::load_rule_table(p); });
 }
 
 nlohmann::json table_identity(const cdb::RuleTable& table) {
@@ -215,8 +232,8 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
   e.staged = root.has("stages");
   e.base = root.string_or("base", "sfcr");
   e.base_table = read_base(e.base, path, root);
-  e.threads = overrides.threads ? *overrides.threads : root.integer_or("threads", 0, 0);
-  if (overrides.threads && root.has("threads")) (void)root.integer("threads", 0);
+  e.threads = overrides.threads ? *overrides.threads : root.integer_or("threads", 0, 1);
+  if (overrides.threads && root.has("threads")) (void)root.integer("threads", 1);
   e.output = read_output(root.object("output"));
 
   nlohmann::json stages_canonical = nlohmann::json::array();
@@ -244,17 +261,21 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
         throw InputError(file, at, "expected a stage experiment file (a string), got " + cdb::json_type_name(list[i]));
       }
       const fs::path stage_path = relative_to(path, list[i].get<std::string>());
+      if (fs::is_directory(stage_path)) throw InputError(file, at, "expected a stage experiment file, got a directory: " + stage_path.string());
       if (!fs::is_regular_file(stage_path)) throw InputError(file, at, "no such stage file: " + stage_path.string());
-      const nlohmann::json stage_doc = cdb::read_json_file(stage_path);
-      JsonObjectReader stage_root(stage_doc, stage_path.string());
-      check_format(stage_root);
-      if (stage_root.has("stages")) stage_root.fail("stages", "a stage may not itself have stages");
-      // The stage's own base, threads and output are replaced by the staged run's.
-      (void)stage_root.optional_value("base");
-      (void)stage_root.optional_value("threads");
-      (void)stage_root.optional_value("output");
-      StageRead s = read_stage(stage_root, stage_path);
-      stage_root.finish();
+      StageRead s = referred(file, at, [&] {
+        const nlohmann::json stage_doc = cdb::read_json_file(stage_path);
+        JsonObjectReader stage_root(stage_doc, stage_path.string());
+        check_format(stage_root);
+        if (stage_root.has("stages")) stage_root.fail("stages", "a stage may not itself have stages");
+        // The stage's own base, threads and output are replaced by the staged run's.
+        (void)stage_root.optional_value("base");
+        (void)stage_root.optional_value("threads");
+        (void)stage_root.optional_value("output");
+        StageRead read = read_stage(stage_root, stage_path);
+        stage_root.finish();
+        return read;
+      });
       if (seed) s.stage.seed = *seed + i;
       s.canonical["seed"] = s.stage.seed;
       stages_canonical.push_back(s.canonical);

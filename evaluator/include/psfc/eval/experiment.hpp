@@ -15,7 +15,7 @@
 //                                                               to the experiment file)
 //    "swarm": {"size": 20, "iterations": 15, ...},               (see SwarmSettings)
 //    "protect": {"penalty": 100},                                (see Protection)
-//    "seed": 1, "threads": 0, "sonar_noise_std_m": 0.0,
+//    "seed": 1, "threads": 2, "sonar_noise_std_m": 0.0,        (threads: >= 1, absent = all cores)
 //    "output": {"table": "results/bbc7.json", "log": "results/bbc7-log.csv"}}
 // A staged file replaces bbc/fields/weights/swarm/protect/sonar_noise_std_m by
 //   "stages": ["bbc0.json", ..., "bbc7.json"]  (single-bbc experiment files, relative to it)
@@ -105,7 +105,7 @@ struct OutputPaths {
 /// Overrides from the command line (psfc-optimize --seed/--threads).
 struct ExperimentOverrides {
   std::optional<std::uint64_t> seed;  ///< stage k gets seed + k (k = 0 for a single stage)
-  std::optional<int> threads;         ///< OpenMP threads, 0 = all
+  std::optional<int> threads;         ///< OpenMP threads (>= 1; unset: the file's, else all cores)
 };
 
 struct Experiment {
@@ -118,7 +118,8 @@ struct Experiment {
   cdb::RuleTable base_table;         ///< that table, loaded
   std::vector<Stage> stages;         ///< one for a single-bbc experiment
   std::optional<Evaluation> evaluation;  ///< "evaluation" (staged only), else none
-  int threads = 0;                   ///< "threads": 0 = all (does not change the result)
+  int threads = 0;                   ///< "threads" (>= 1 in the file); 0 = absent: all cores
+                                     ///< (does not change the result)
   OutputPaths output;                ///< "output"
   nlohmann::json canonical;          ///< everything that affects the result, fields included
   std::string hash;                  ///< "sha256:" + hex SHA-256 of canonical.dump()
@@ -126,7 +127,8 @@ struct Experiment {
 
 /// Reads and validates an experiment, its stages, fields (each read and checked with
 /// load_field) and base table. Every fault is a psfc::cdb::InputError naming the file and
-/// JSON path. A staged file's stages ignore their own "base", "threads" and "output".
+/// JSON path; a fault inside a field, stage or base file is reported at the entry that names
+/// it, with that file and its own JSON path in the message ("in f.json: /start: ..."). A staged file's stages ignore their own "base", "threads" and "output".
 [[nodiscard]] Experiment load_experiment(const std::filesystem::path& path,
                                          const ExperimentOverrides& overrides = {});
 
