@@ -30,7 +30,8 @@ struct Checkpoint {
 };
 
 /// Checks `doc` (read from `file`) against experiment `e`; throws cdb::InputError naming the file
-/// and JSON path of the first fault. The swarm state is checked by Swarm::from_state, later.
+/// and JSON path of the first fault. The swarm state is checked here too (Swarm::from_state
+/// against the stage it continues), so a bad checkpoint is refused before anything runs.
 [[nodiscard]] Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& file,
                                               const eval::Experiment& e);
 

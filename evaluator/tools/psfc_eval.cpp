@@ -44,7 +44,7 @@ struct Args {
   std::vector<double> weights;
   bool json = false;
   std::string pictures;
-  int threads = 0;
+  int threads = 0;  // 0: not given, all cores
 };
 
 cdb::RuleTable load_table(const std::string& name) {
@@ -52,6 +52,7 @@ cdb::RuleTable load_table(const std::string& name) {
   for (const auto& n : names) {
     if (n == name) return cdb::named_table(name);
   }
+  if (fs::is_directory(name)) throw cdb::InputError(name, "", "expected a rule-table file, got a directory");
   if (!fs::is_regular_file(name)) {
     throw cdb::InputError(name, "", "no such rule-table file (and not a named table: sfcr)");
   }
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", args.json, "one JSON object: fields (field, fitness, time, way, coll, wall, reached), total");
   app.add_option("--pictures", args.pictures, "write DIR/<field>-path.png and DIR/<field>-weights.png");
-  app.add_option("--threads", args.threads, "OpenMP threads, 0 = all")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")->check(CLI::PositiveNumber);
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;
   try {
     return run(args);

@@ -213,11 +213,8 @@ int run(const Args& args) {
     const pso::Options options = eval::swarm_options(stage, table);
     std::optional<pso::Swarm> swarm;
     if (checkpoint && k == checkpoint->stage && !checkpoint->swarm.is_null()) {
-      try {
-        swarm.emplace(pso::Swarm::from_state(problem, options, checkpoint->swarm));
-      } catch (const pso::StateError& error) {
-        throw cdb::InputError(args.resume, "/swarm" + error.path(), error.what());
-      }
+      // read_checkpoint has checked the state against this stage already.
+      swarm.emplace(pso::Swarm::from_state(problem, options, checkpoint->swarm));
     } else {
       swarm.emplace(problem, options);
     }
@@ -364,8 +361,9 @@ int main(int argc, char** argv) {
   std::optional<std::int64_t> seed;
   app.add_option("--seed", seed, "seed of the swarm (stage k of a staged experiment gets seed + k)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--threads", args.threads, "OpenMP threads, 0 = all (the result does not depend on it)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", args.threads,
+                 "OpenMP threads, >= 1 (default: the experiment's \"threads\", else all cores; the result does not depend on it)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--output", args.output, "rule table to write (default: the experiment's output.table)");
   app.add_option("--log", args.log, "per-iteration CSV log to write (default: the experiment's output.log)");
   app.add_option("--resume", args.resume, "continue from a checkpoint written on SIGINT/SIGTERM")
