@@ -211,6 +211,54 @@ TEST_CASE("a checkpoint of another experiment or seed is refused") {
   CHECK_FALSE(fs::exists(dir / "tiny-table.json"));
 }
 
+TEST_CASE("a checkpoint is refused once the experiment file or one of its fields has changed, and accepted again when restored") {
+  // Issue 7: the same file names with changed contents, not another file.
+  const fs::path dir = fresh_dir("optimize-changed");
+  fs::copy_file(kFields / "field04.json", dir / "f.json");
+  const std::string experiment = R"({"format": "psfc-experiment", "version": 1, "name": "changed", "bbc": 7,
+      "fields": ["f.json"], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 6, "iterations": 6},
+      "seed": 4, "output": {"table": "t.json", "log": "l.csv"}})";
+  write_text(dir / "e.json", experiment);
+  REQUIRE(run_tool(optimize(dir, "e.json -q"), "", dir, "PSFC_TEST_INTERRUPT_AFTER=2 ").status == 130);
+  REQUIRE(fs::exists(dir / "t.json.checkpoint.json"));
+  const std::string field_text = slurp(dir / "f.json");
+  auto changed_field = nlohmann::json::parse(field_text);
+  changed_field["time_limit_s"] = changed_field["time_limit_s"].get<double>() + 1.0;
+
+  struct Change {
+    std::string what, experiment_text, field_text;
+  };
+  std::string weights_changed = experiment;
+  weights_changed.replace(weights_changed.find("\"c4\": 2"), 7, "\"c4\": 3");
+  std::string swarm_changed = experiment;
+  swarm_changed.replace(swarm_changed.find("\"iterations\": 6"), 15, "\"iterations\": 7");
+  const std::vector<Change> changes = {
+      {"a weight of the experiment", weights_changed, field_text},
+      {"the swarm settings", swarm_changed, field_text},
+      {"the field's time limit (the experiment file unchanged)", experiment, changed_field.dump(2)},
+  };
+  for (const Change& change : changes) {
+    INFO("changed: " << change.what);
+    write_text(dir / "e.json", change.experiment_text);
+    write_text(dir / "f.json", change.field_text);
+    const auto r = run_tool(optimize(dir, "e.json -q --resume t.json.checkpoint.json"), "", dir);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find("t.json.checkpoint.json: /experiment_hash: this checkpoint belongs to another experiment") != std::string::npos);
+    CHECK(r.err.find("e.json") != std::string::npos);  // names the experiment it was checked against
+    CHECK_FALSE(fs::exists(dir / "t.json"));
+    CHECK_FALSE(fs::exists(dir / "l.csv"));
+  }
+  // Restored: the same checkpoint resumes.
+  write_text(dir / "e.json", experiment);
+  write_text(dir / "f.json", field_text);
+  const auto resumed = run_tool(optimize(dir, "e.json -q --resume t.json.checkpoint.json"), "", dir);
+  INFO(resumed.err);
+  CHECK(resumed.status == 0);
+  CHECK(fs::exists(dir / "t.json"));
+}
+
 TEST_CASE("a bad experiment exits with status 2 and one line naming file and JSON path and writes nothing") {
   const fs::path dir = fresh_dir("optimize-bad");
   struct Case {
@@ -243,7 +291,8 @@ TEST_CASE("a bad experiment exits with status 2 and one line naming file and JSO
 TEST_CASE("command-line misuse exits with status 2 and a usage line while --help and --version exit 0") {
   const fs::path dir = fresh_dir("optimize-cli");
   write_text(dir / "tiny.json", tiny_experiment());
-  for (const std::string bad : {"", "tiny.json --threads many", "tiny.json --bogus", "nosuch.json", "tiny.json --seed -1"}) {
+  for (const std::string bad : {"", "tiny.json --threads many", "tiny.json --threads 0", "tiny.json --bogus", "nosuch.json",
+                                "tiny.json --seed -1"}) {
     const auto r = run_tool(optimize(dir, bad), "", dir);
     INFO("'" << bad << "': " << r.err);
     CHECK(r.status == 2);
