@@ -189,9 +189,13 @@ void check_corpus_kind(const std::string& kind) {
         CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
         CHECK(!r.err.empty());
         CHECK(r.err.back() == '\n');
-        CHECK(r.err.find(run.names) != std::string::npos);
-        if (c.json_path != "-") CHECK(r.err.find(c.json_path) != std::string::npos);
-        if (!c.fragment.empty()) CHECK(r.err.find(c.fragment) != std::string::npos);
+        const std::size_t named = r.err.find(run.names);
+        CHECK(named != std::string::npos);
+        // Path and fragment are looked for after the file's name, so that the name itself
+        // ("field-is-directory.json") cannot satisfy them.
+        const std::string after_name = named == std::string::npos ? "" : r.err.substr(named + run.names.size());
+        if (c.json_path != "-") CHECK(after_name.find(c.json_path) != std::string::npos);
+        if (!c.fragment.empty()) CHECK(after_name.find(c.fragment) != std::string::npos);
         const auto after = snapshot(dir);
         INFO("folder before: " << names(before) << "\nfolder after: " << names(after));
         CHECK(after == before);
