@@ -306,31 +306,41 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
   const std::string old_table = slurp(out / "table.json"), old_log = slurp(out / "log.csv");
   const std::string old_checkpoint = slurp(out / "table.json.checkpoint.json");
 
+  // The kill lands before the rename (a temporary is left) or, when the write wins the race,
+  // just after it; up to kAttempts tries each until one lands mid-write. Either way every
+  // file must be complete.
+  constexpr int kAttempts = 8;
   for (const bool checkpoint : {false, true}) {
     INFO((checkpoint ? "the SIGINT checkpoint" : "the table"));
-    reset(out, {{out / "table.json", old_table}, {out / "log.csv", old_log}, {out / "table.json.checkpoint.json", old_checkpoint}});
-    const int inotify = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-    REQUIRE(inotify >= 0);
-    REQUIRE(inotify_add_watch(inotify, out.c_str(), IN_CREATE) >= 0);
-    const pid_t pid = start(arguments({}), checkpoint ? interrupt : std::vector<std::string>{});
-    const bool killed = kill_at_first_temporary(pid, inotify);
-    close(inotify);
-    if (killed) (void)wait_for(pid);
-    // Whether the kill landed before the rename (the usual case) or just after it, each file is
-    // complete: the old one, or (only the file being written) the new one.
-    CHECK(slurp(out / "log.csv") == old_log);
-    const std::string t = slurp(out / "table.json");
-    const std::string c = slurp(out / "table.json.checkpoint.json");
-    if (checkpoint) {
-      CHECK(t == old_table);
-      CHECK((c == old_checkpoint || parses(c)));
-    } else {
-      CHECK((t == old_table || parses(t)));
-      CHECK(c == old_checkpoint);
+    int attempts = 0, mid_write = 0;
+    while (attempts < kAttempts && mid_write == 0) {
+      ++attempts;
+      reset(out, {{out / "table.json", old_table}, {out / "log.csv", old_log}, {out / "table.json.checkpoint.json", old_checkpoint}});
+      const int inotify = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+      REQUIRE(inotify >= 0);
+      REQUIRE(inotify_add_watch(inotify, out.c_str(), IN_CREATE) >= 0);
+      const pid_t pid = start(arguments({}), checkpoint ? interrupt : std::vector<std::string>{});
+      const bool killed = kill_at_first_temporary(pid, inotify);
+      close(inotify);
+      if (killed) (void)wait_for(pid);
+      CHECK(slurp(out / "log.csv") == old_log);
+      const std::string t = slurp(out / "table.json");
+      const std::string c = slurp(out / "table.json.checkpoint.json");
+      if (checkpoint) {
+        CHECK(t == old_table);
+        CHECK((c == old_checkpoint || parses(c)));
+      } else {
+        CHECK((t == old_table || parses(t)));
+        CHECK(c == old_checkpoint);
+      }
+      const int left = temporaries(out, {"table.json", "log.csv", "table.json.checkpoint.json"});
+      if (left > 0) {
+        ++mid_write;
+        CHECK((checkpoint ? c == old_checkpoint : t == old_table));  // not yet renamed: the old file
+      }
     }
-    const int left = temporaries(out, {"table.json", "log.csv", "table.json.checkpoint.json"});
-    std::printf("SIGKILL at the first temporary file of %s: %s, %s, %d temporary left\n",
-                checkpoint ? "the checkpoint" : "the table", killed ? "killed" : "ended first",
-                (checkpoint ? c == old_checkpoint : t == old_table) ? "old file intact" : "new file complete", left);
+    std::printf("SIGKILL at the first temporary file of %s: %s after %d attempt(s)\n",
+                checkpoint ? "the checkpoint" : "the table",
+                mid_write > 0 ? "landed mid-write (temporary left, old file intact)" : "never landed mid-write", attempts);
   }
 }
