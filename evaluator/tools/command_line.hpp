@@ -3,13 +3,32 @@
 // one usage line on stderr and ends with status 2, as bad input files do.
 #pragma once
 
+#include <charconv>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 
 namespace psfc::tools {
+
+/// Checks a whole-number option against a lower bound with a message a user can act on
+/// ("--threads: expected a whole number >= 1, got \"0\""); CLI11's own NonNegativeNumber
+/// answers "Value abc not in range 0.000000 to 1797693134862315708...".
+inline CLI::Validator whole_number_at_least(long long min) {
+  const std::string expected = "expected a whole number >= " + std::to_string(min);
+  return CLI::Validator(
+      [min, expected](std::string& text) -> std::string {
+        long long value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (error != std::errc() || stop != end || value < min) return expected + ", got \"" + text + "\"";
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
 
 /// std::nullopt: go on and run; otherwise the status main() returns.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,

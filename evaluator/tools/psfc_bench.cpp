@@ -155,8 +155,8 @@ int main(int argc, char** argv) {
   app.add_option("--fields", fields_dir, "folder with field01.json ... field15.json")->capture_default_str();
   app.add_flag("--json", json, "print one JSON object");
   app.add_option("--seconds", seconds, "minimum time per single-thread measurement [s]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--batch-rows", batch_rows, "particles per batch in the speed-up measurement")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--repeats", repeats, "batch evaluations per thread count (the best counts)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--batch-rows", batch_rows, "particles per batch in the speed-up measurement")->capture_default_str()->check(psfc::tools::whole_number_at_least(1));
+  app.add_option("--repeats", repeats, "batch evaluations per thread count (the best counts)")->capture_default_str()->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(
           app, argc, argv, "psfc-bench", "usage: psfc-bench [--fields DIR] [--json] [--seconds S] [--batch-rows N] [--repeats N] (see --help)"))
     return *status;

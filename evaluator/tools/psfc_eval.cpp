@@ -150,7 +150,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", args.json, "one JSON object: fields (field, fitness, time, way, coll, wall, reached), total");
   app.add_option("--pictures", args.pictures, "write DIR/<field>-path.png and DIR/<field>-weights.png");
-  app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")
+      ->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;
   try {
     return run(args);

@@ -360,10 +360,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   std::optional<std::int64_t> seed;
   app.add_option("--seed", seed, "seed of the swarm (stage k of a staged experiment gets seed + k)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(psfc::tools::whole_number_at_least(0));
   app.add_option("--threads", args.threads,
                  "OpenMP threads, >= 1 (default: the experiment's \"threads\", else all cores; the result does not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(psfc::tools::whole_number_at_least(1));
   app.add_option("--output", args.output, "rule table to write (default: the experiment's output.table)");
   app.add_option("--log", args.log, "per-iteration CSV log to write (default: the experiment's output.log)");
   app.add_option("--resume", args.resume, "continue from a checkpoint written on SIGINT/SIGTERM")

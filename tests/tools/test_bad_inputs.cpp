@@ -273,6 +273,7 @@ namespace {
 struct Misuse {
   std::string exe;
   std::string arguments;
+  std::string reason = "";  // a fragment of the first line, "" = any
 };
 
 }  // namespace
@@ -285,21 +286,21 @@ TEST_CASE("command-line misuse of every tool exits 2 with a usage line and write
   const std::vector<Misuse> misuses = {
       {optimize, ""},                                   // missing argument
       {optimize, experiment + " --bogus"},              // unknown option
-      {optimize, experiment + " --threads 0"},          // threads >= 1
-      {optimize, experiment + " --threads -2"},         // negative
+      {optimize, experiment + " --threads 0", "--threads: expected a whole number >= 1, got \"0\""},
+      {optimize, experiment + " --threads -2", "--threads: expected a whole number >= 1"},
       {optimize, experiment + " --threads many"},
       {optimize, experiment + " --threads"},            // missing value
-      {optimize, experiment + " --seed abc"},           // not a number
-      {optimize, experiment + " --seed -1"},
-      {optimize, experiment + " --seed 1.5"},
+      {optimize, experiment + " --seed abc", "--seed: expected a whole number >= 0, got \"abc\""},
+      {optimize, experiment + " --seed -1", "--seed: expected a whole number >= 0"},
+      {optimize, experiment + " --seed 1.5", "--seed: expected a whole number >= 0"},
       {optimize, experiment + " --output"},
       {optimize, experiment + " --resume no-such-checkpoint.json"},
       {optimize, "no-such-experiment.json"},
       {optimize, experiment + " " + experiment},        // one experiment only
       {eval, ""},
       {eval, "sfcr " + field + " --bogus --pictures pictures"},
-      {eval, "sfcr " + field + " --threads 0 --pictures pictures"},
-      {eval, "sfcr " + field + " --threads -1 --pictures pictures"},
+      {eval, "sfcr " + field + " --threads 0 --pictures pictures", "--threads: expected a whole number >= 1"},
+      {eval, "sfcr " + field + " --threads -1 --pictures pictures", "--threads: expected a whole number >= 1"},
       {eval, "sfcr " + field + " --threads x --pictures pictures"},
       {eval, "sfcr " + field + " --weights 1,2 --pictures pictures"},
       {eval, "sfcr " + field + " --weights -1,1,1,1 --pictures pictures"},
@@ -318,8 +319,8 @@ TEST_CASE("command-line misuse of every tool exits 2 with a usage line and write
       {bench, "--bogus"},
       {bench, "--seconds -1"},
       {bench, "--seconds abc"},
-      {bench, "--repeats 0"},
-      {bench, "--batch-rows -3"},
+      {bench, "--repeats 0", "--repeats: expected a whole number >= 1"},
+      {bench, "--batch-rows -3", "--batch-rows: expected a whole number >= 1"},
       {bench, "--fields"},
       {bench, "extra-argument"},
       {plot, ""},
@@ -347,6 +348,7 @@ TEST_CASE("command-line misuse of every tool exits 2 with a usage line and write
         start = end + 1;
       }
       CHECK(usage);
+      if (!m.reason.empty()) CHECK(r.err.substr(0, r.err.find('\n')).find(m.reason) != std::string::npos);
       CHECK(r.out.empty());
       CHECK(snapshot(dir) == before);
       fs::remove_all(dir);
