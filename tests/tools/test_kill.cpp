@@ -20,8 +20,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <regex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -125,22 +127,25 @@ struct Tally {
   void add(State s) { (s == State::old_file ? old_file : s == State::new_file ? new_file : absent)++; }
 };
 
-// Every file in `dir` other than `outputs` must be one of their atomic-write temporaries.
-int temporaries(const fs::path& dir, const std::vector<std::string>& outputs) {
-  int n = 0;
+// Every file in `dir` other than `outputs` must be one of their atomic-write temporaries;
+// removes them and returns the outputs that had one (the writes the kill interrupted).
+std::set<std::string> temporaries(const fs::path& dir, const std::vector<std::string>& outputs) {
+  std::set<std::string> interrupted;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (std::find(outputs.begin(), outputs.end(), name) != outputs.end()) continue;
     bool temporary = false;
     for (const std::string& o : outputs) {
-      temporary = temporary || std::regex_match(name, std::regex(std::regex_replace(o, std::regex("\\."), "\\.") + "\\.tmp\\.[0-9]+\\.[0-9]+"));
+      if (std::regex_match(name, std::regex(std::regex_replace(o, std::regex("\\."), "\\.") + "\\.tmp\\.[0-9]+\\.[0-9]+"))) {
+        temporary = true;
+        interrupted.insert(o);
+      }
     }
     INFO("stray file " << name);
     CHECK(temporary);
     fs::remove(entry.path());
-    ++n;
   }
-  return n;
+  return interrupted;
 }
 
 void reset(const fs::path& dir, const std::vector<std::pair<fs::path, std::string>>& files) {
@@ -194,7 +199,7 @@ TEST_CASE("SIGKILL at random moments leaves every output old-complete or new-com
     log.add(l == old_log ? State::old_file : State::new_file);
     // The table is written before the log: a new log implies a new table.
     if (l == new_log) CHECK(table_new);
-    temps += temporaries(out, {"table.json", "log.csv"});
+    temps += static_cast<int>(temporaries(out, {"table.json", "log.csv"}).size());
   }
   std::printf("SIGKILL x%d over %.2f s runs: table old %d / new %d, log old %d / new %d, %d runs finished first, %d temporaries left\n",
               kKills, run_s, table.old_file, table.new_file, log.old_file, log.new_file, finished, temps);
@@ -250,7 +255,7 @@ TEST_CASE("SIGKILL while a SIGINT checkpoint is written leaves the old or the ne
     // An interrupted run writes no table and no log.
     CHECK_FALSE(fs::exists(out / "table.json"));
     CHECK_FALSE(fs::exists(out / "log.csv"));
-    temps += temporaries(out, {"table.json.checkpoint.json"});
+    temps += static_cast<int>(temporaries(out, {"table.json.checkpoint.json"}).size());
   }
   std::printf("SIGKILL x%d around a SIGINT checkpoint (%.2f s runs): checkpoint old %d / new %d, %d runs finished first, %d temporaries left\n",
               kKills, run_s, tally.old_file, tally.new_file, finished, temps);
@@ -291,56 +296,60 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
   write_experiment(dir);
   const std::string experiment = (dir / "experiment.json").string();
   const fs::path out = dir / "out";
-  // The old complete files, from another seed: a table and log, and a checkpoint.
-  const std::vector<std::string> outputs = {"--output", (out / "table.json").string(), "--log", (out / "log.csv").string()};
-  auto arguments = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> a = {experiment, "-q", "--threads", "1"};
-    a.insert(a.end(), outputs.begin(), outputs.end());
+  const std::vector<std::string> interrupt = {"PSFC_TEST_INTERRUPT_AFTER=20"};
+  auto arguments = [&](const fs::path& to, const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {experiment, "-q", "--threads", "1", "--output", (to / "table.json").string(), "--log",
+                                  (to / "log.csv").string()};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  const std::vector<std::string> interrupt = {"PSFC_TEST_INTERRUPT_AFTER=20"};
-  fs::create_directories(out);
-  (void)run_complete(arguments({"--seed", "99"}), {}, 0);
-  (void)run_complete(arguments({"--seed", "99"}), interrupt, 130);
-  const std::string old_table = slurp(out / "table.json"), old_log = slurp(out / "log.csv");
-  const std::string old_checkpoint = slurp(out / "table.json.checkpoint.json");
+  // Old complete files (another seed) and the new complete ones (uninterrupted runs).
+  (void)run_complete(arguments(dir / "old", {"--seed", "99"}), {}, 0);
+  (void)run_complete(arguments(dir / "old", {"--seed", "99"}), interrupt, 130);
+  (void)run_complete(arguments(dir / "new", {}), {}, 0);
+  (void)run_complete(arguments(dir / "new", {}), interrupt, 130);
+  const std::vector<std::string> names = {"table.json", "log.csv", "table.json.checkpoint.json"};
+  std::map<std::string, std::string> old_text, new_text;
+  for (const auto& n : names) {
+    old_text[n] = slurp(dir / "old" / n);
+    new_text[n] = slurp(dir / "new" / n);
+  }
+  // The parts of a file that do not change between runs of the same seed.
+  auto comparable = [](const std::string& name, const std::string& text) -> std::string {
+    if (name == "table.json") return without_wall_time(text);
+    if (name == "table.json.checkpoint.json") return parses(text) ? without_elapsed(nlohmann::json::parse(text)).dump() : "torn";
+    return text;
+  };
 
-  // The kill lands before the rename (a temporary is left) or, when the write wins the race,
-  // just after it; up to kAttempts tries each until one lands mid-write. Either way every
-  // file must be complete.
+  // The kill lands before the rename (the temporary is left, the old file stays) or, when the
+  // write wins the race, after it (the new complete file); up to kAttempts tries each until one
+  // lands mid-write. Either way every file is old-complete or new-complete.
   constexpr int kAttempts = 8;
   for (const bool checkpoint : {false, true}) {
-    INFO((checkpoint ? "the SIGINT checkpoint" : "the table"));
+    INFO((checkpoint ? "the SIGINT checkpoint" : "the table and log"));
     int attempts = 0, mid_write = 0;
     while (attempts < kAttempts && mid_write == 0) {
       ++attempts;
-      reset(out, {{out / "table.json", old_table}, {out / "log.csv", old_log}, {out / "table.json.checkpoint.json", old_checkpoint}});
+      reset(out, {});
+      for (const auto& n : names) write_text(out / n, old_text[n]);
       const int inotify = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
       REQUIRE(inotify >= 0);
       REQUIRE(inotify_add_watch(inotify, out.c_str(), IN_CREATE) >= 0);
-      const pid_t pid = start(arguments({}), checkpoint ? interrupt : std::vector<std::string>{});
+      const pid_t pid = start(arguments(out, {}), checkpoint ? interrupt : std::vector<std::string>{});
       const bool killed = kill_at_first_temporary(pid, inotify);
       close(inotify);
       if (killed) (void)wait_for(pid);
-      CHECK(slurp(out / "log.csv") == old_log);
-      const std::string t = slurp(out / "table.json");
-      const std::string c = slurp(out / "table.json.checkpoint.json");
-      if (checkpoint) {
-        CHECK(t == old_table);
-        CHECK((c == old_checkpoint || parses(c)));
-      } else {
-        CHECK((t == old_table || parses(t)));
-        CHECK(c == old_checkpoint);
-      }
-      const int left = temporaries(out, {"table.json", "log.csv", "table.json.checkpoint.json"});
-      if (left > 0) {
-        ++mid_write;
-        CHECK((checkpoint ? c == old_checkpoint : t == old_table));  // not yet renamed: the old file
+      const std::set<std::string> interrupted = temporaries(out, names);
+      mid_write += static_cast<int>(interrupted.size());
+      for (const auto& n : names) {
+        INFO(n);
+        const std::string text = slurp(out / n);
+        const bool is_old = text == old_text[n];
+        CHECK((is_old || comparable(n, text) == comparable(n, new_text[n])));
+        if (interrupted.count(n) != 0) CHECK(is_old);  // its write had not reached the rename
       }
     }
     std::printf("SIGKILL at the first temporary file of %s: %s after %d attempt(s)\n",
-                checkpoint ? "the checkpoint" : "the table",
-                mid_write > 0 ? "landed mid-write (temporary left, old file intact)" : "never landed mid-write", attempts);
+                checkpoint ? "the checkpoint" : "the table", mid_write > 0 ? "landed mid-write (temporary left, old file intact)" : "never landed mid-write", attempts);
   }
 }
