@@ -1,5 +1,6 @@
 # libpso: a generic particle swarm (SPEC §5), no robot knowledge.
 add_library(psfc_pso
+  src/exhaustive.cpp
   src/names.cpp
   src/problem.cpp
   src/state.cpp

@@ -1,27 +1,42 @@
 // psfc-baseline: benchmarks of the toolkit's optimiser against reference methods.
-// Subcommands: `functions` (libpso vs NLopt on shifted test functions); later ones (`rules`)
-// register here the same way.
+// Subcommands: `functions` (libpso vs NLopt on shifted test functions) and `rules` (exhaustive
+// optima and the rule-search methods on an experiment's own objective, issue 6).
 
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "psfc/cdb/json_input.hpp"
 
 #include "psfc_baseline_functions.hpp"
+#include "psfc_baseline_rules.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"psfc-baseline: libpso against reference optimisers"};
   app.require_subcommand(1);
   psfc::baseline::FunctionsOptions functions;
   CLI::App* functions_command = psfc::baseline::add_functions_command(app, functions);
+  psfc::baseline::RulesOptions rules;
+  CLI::App* rules_command = psfc::baseline::add_rules_command(app, rules);
+  for (int i = 0; i < argc; ++i) rules.command_line += (i ? " " : "") + std::string(i ? argv[i] : "psfc-baseline");
   if (const auto status = psfc::tools::parse_command_line(
           app, argc, argv, "psfc-baseline",
           "usage: psfc-baseline functions [--budget N] [--swarm N] [--seeds N] [--json] "
-          "[--functions NAME...] [--dims N...] [--methods NAME...] (see --help)"))
+          "[--functions NAME...] [--dims N...] [--methods NAME...] | psfc-baseline rules EXPERIMENT.json "
+          "[--exhaustive] [--optimum FILE] [--budget N] [--seeds N] [--methods NAME...] [--threads N] [--json] "
+          "(see --help)"))
     return *status;
   try {
     if (functions_command->parsed()) return psfc::baseline::run_functions(functions);
+    if (rules_command->parsed()) return psfc::baseline::run_rules(rules);
+  } catch (const psfc::cdb::InputError& e) {
+    std::cerr << "psfc-baseline: " << e.what() << "\n";
+    return 2;
+  } catch (const psfc::baseline::RulesMisuse& e) {
+    std::cerr << "psfc-baseline: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "psfc-baseline: " << e.what() << "\n";
     return 1;

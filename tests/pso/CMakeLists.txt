@@ -4,6 +4,7 @@ add_executable(test-pso
   test_integer.cpp
   test_learning.cpp
   test_cache.cpp
+  test_exhaustive.cpp
   test_determinism.cpp
   test_state.cpp
   test_stopping.cpp

@@ -18,7 +18,10 @@
 // batch function then sees exact integers and each distinct vector is evaluated once (cache).
 // To checkpoint: pso::Swarm swarm(problem, options); swarm.step(); ... swarm.state_json(), and
 // later pso::Swarm::from_state(problem, options, json).run() continues bit for bit.
+// Ground truth for small integer spaces: pso::exhaustive_minimize(problem) scores every point in
+// batches and returns the optimum, the first point reaching it and how many share it.
 
+#include "psfc/pso/exhaustive.hpp"
 #include "psfc/pso/options.hpp"
 #include "psfc/pso/problem.hpp"
 #include "psfc/pso/random.hpp"
