@@ -159,6 +159,20 @@ TEST_CASE("rules without an optimum: success rates are null; the text report nam
   CHECK(text.out.find("n/a") != std::string::npos);
 }
 
+TEST_CASE("rules: the same results for one thread and two") {
+  const fs::path dir = setup("rules-threads");
+  const std::string run = "tiny.json --exhaustive --budget 30 --seeds 2 --methods default GN_CRS2_LM random --json";
+  const auto one = rules(dir, run + " --threads 1"), two = rules(dir, run + " --threads 2");
+  REQUIRE(one.status == 0);
+  REQUIRE(two.status == 0);
+  const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  CHECK(a["methods"] == b["methods"]);
+  auto oa = a["optimum"], ob = b["optimum"];
+  oa.erase("seconds");
+  ob.erase("seconds");
+  CHECK(oa == ob);
+}
+
 TEST_CASE("rules: misuse and bad input exit with status 2 and say why") {
   const fs::path dir = setup("rules-misuse");
   write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged",
