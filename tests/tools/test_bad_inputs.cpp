@@ -83,9 +83,10 @@ const std::vector<Reader>& readers() {
          return Invocation{PSFC_EVAL_EXE, "sfcr --experiment " + quoted(in) + " --json --pictures pictures",
                            in.filename().string()};
        }},
-      // Issue 6 adds `psfc-baseline rules EXPERIMENT.json`; its line will be:
-      // {"experiment", "psfc-baseline rules", [](const fs::path& in, const fs::path&) {
-      //    return Invocation{PSFC_BASELINE_EXE, "rules " + quoted(in), in.filename().string()}; }},
+      {"experiment", "psfc-baseline rules",
+       [](const fs::path& in, const fs::path&) {
+         return Invocation{PSFC_BASELINE_EXE, "rules " + quoted(in) + " --seeds 1 --budget 5", in.filename().string()};
+       }},
       {"field", "psfc-eval",
        [](const fs::path& in, const fs::path&) {
          return Invocation{PSFC_EVAL_EXE, "sfcr " + quoted(in) + " --pictures pictures", in.filename().string()};
