@@ -303,7 +303,9 @@ int run(const Args& args) {
     if (g_signal != 0 && k + 1 < e.stages.size()) return write_checkpoint(k + 1, nullptr);
   }
 
-  // Provenance: what made this table (paths relative to the table's folder).
+  // Provenance: what made this table (paths relative to the table's folder). No wall time: the
+  // same experiment and seed give the same bytes, also after an interruption and --resume (the
+  // summary line below prints the time).
   const double wall_time_s = elapsed_before_s + elapsed_s();
   nlohmann::json provenance = {{"tool", "psfc-optimize"},
                                {"tool_version", tools::tool_version()},
@@ -313,7 +315,6 @@ int run(const Args& args) {
                                {"seed", e.stages.front().seed},
                                {"evaluations", all_evaluations},
                                {"cache_hits", all_cache_hits},
-                               {"wall_time_s", wall_time_s},
                                {"stages", stages_done}};
   if (e.stages.size() == 1) {
     provenance["fitness"] = stages_done[0]["fitness"];

@@ -93,19 +93,6 @@ double run_complete(const std::vector<std::string>& arguments, const std::vector
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The table's text without its wall-time line, the one value that differs between runs.
-std::string without_wall_time(const std::string& text) {
-  std::string out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start + 1);
-    if (line.find("\"wall_time_s\"") == std::string::npos) out += line;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return out;
-}
 
 // A checkpoint without its elapsed times (the swarm's and the run's), which differ between runs.
 nlohmann::json without_elapsed(nlohmann::json j) {
@@ -166,8 +153,8 @@ TEST_CASE("SIGKILL at random moments leaves every output old-complete or new-com
   const double run_s = run_complete({experiment, "-q", "--threads", "1", "--output", (dir / "new" / "table.json").string(),
                                      "--log", (dir / "new" / "log.csv").string()}, {}, 0);
   const std::string old_table = slurp(dir / "old" / "table.json"), old_log = slurp(dir / "old" / "log.csv");
-  const std::string new_table = without_wall_time(slurp(dir / "new" / "table.json")), new_log = slurp(dir / "new" / "log.csv");
-  REQUIRE(without_wall_time(old_table) != new_table);
+  const std::string new_table = slurp(dir / "new" / "table.json"), new_log = slurp(dir / "new" / "log.csv");
+  REQUIRE(old_table != new_table);
   REQUIRE(old_log != new_log);
 
   const fs::path out = dir / "out";
@@ -191,7 +178,7 @@ TEST_CASE("SIGKILL at random moments leaves every output old-complete or new-com
 
     const std::string t = slurp(out / "table.json");
     const bool table_old = t == old_table;
-    const bool table_new = !table_old && parses(t) && without_wall_time(t) == new_table;
+    const bool table_new = !table_old && parses(t) && t == new_table;
     CHECK((table_old || table_new));
     table.add(table_old ? State::old_file : State::new_file);
     const std::string l = slurp(out / "log.csv");
@@ -316,7 +303,6 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
   }
   // The parts of a file that do not change between runs of the same seed.
   auto comparable = [](const std::string& name, const std::string& text) -> std::string {
-    if (name == "table.json") return without_wall_time(text);
     if (name == "table.json.checkpoint.json") return parses(text) ? without_elapsed(nlohmann::json::parse(text)).dump() : "torn";
     return text;
   };

@@ -63,19 +63,6 @@ std::string optimize(const fs::path& dir, const std::string& arguments) {
   return "cd " + dir.string() + " && " + std::string(PSFC_OPTIMIZE_EXE) + " " + arguments;
 }
 
-// The table's text without the lines that hold wall time (the only non-deterministic values).
-std::string without_wall_time(const std::string& text) {
-  std::string out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start + 1);
-    if (line.find("\"wall_time_s\"") == std::string::npos) out += line;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return out;
-}
 
 double field_total(const psfc::cdb::RuleTable& table, const std::vector<std::string>& names,
                    const psfc::eval::Weights& w) {
@@ -137,7 +124,7 @@ TEST_CASE("the same seed gives the same table and log with 1 and 2 threads") {
   REQUIRE(run_tool(optimize(dir, "tiny.json -q --threads 1 --output t1.json --log l1.csv"), "", dir).status == 0);
   REQUIRE(run_tool(optimize(dir, "tiny.json -q --threads 2 --output t2.json --log l2.csv"), "", dir).status == 0);
   CHECK(slurp(dir / "l1.csv") == slurp(dir / "l2.csv"));
-  CHECK(without_wall_time(slurp(dir / "t1.json")) == without_wall_time(slurp(dir / "t2.json")));
+  CHECK(slurp(dir / "t1.json") == slurp(dir / "t2.json"));
   // A different seed searches differently (the log differs).
   REQUIRE(run_tool(optimize(dir, "tiny.json -q --seed 99 --output t3.json --log l3.csv"), "", dir).status == 0);
   CHECK(slurp(dir / "l1.csv") != slurp(dir / "l3.csv"));
@@ -163,7 +150,7 @@ TEST_CASE("SIGINT or SIGTERM writes a checkpoint and resuming ends with the same
     INFO(resumed.err);
     REQUIRE(resumed.status == 0);
     CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
-    CHECK(without_wall_time(slurp(dir / "part.json")) == without_wall_time(slurp(dir / "full.json")));
+    CHECK(slurp(dir / "part.json") == slurp(dir / "full.json"));
     fs::remove(dir / "part.json");
     fs::remove(dir / "part.csv");
   }
@@ -195,7 +182,7 @@ TEST_CASE("a staged experiment resumes mid-stage and between stages to the same 
     INFO(resumed.err);
     REQUIRE(resumed.status == 0);
     CHECK(slurp(dir / (part + ".csv")) == slurp(dir / "full.csv"));
-    CHECK(without_wall_time(slurp(dir / (part + ".json"))) == without_wall_time(slurp(dir / "full.json")));
+    CHECK(slurp(dir / (part + ".json")) == slurp(dir / "full.json"));
   }
 }
 
