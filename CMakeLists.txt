@@ -30,9 +30,25 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(PSFC_WERROR)
   add_compile_options(-Werror)
 endif()
+# Sanitizer builds (scripts/test runs the whole suite with address,undefined in build-asan):
+# -fno-sanitize-recover=all makes every UBSan report fatal, so a report fails its test.
 if(PSFC_SANITIZE)
   add_compile_options(-fsanitize=${PSFC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${PSFC_SANITIZE})
+endif()
+# Fuzz builds: clang only, every library instrumented for libFuzzer with ASan + UBSan, and only
+# the targets of tests/fuzz/ instead of the test suite (build the target psfc-fuzzers).
+option(PSFC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang) instead of the tests" OFF)
+if(PSFC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "psfc: PSFC_FUZZ=ON needs clang++ (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(PSFC_SANITIZE)
+    message(FATAL_ERROR "psfc: PSFC_FUZZ=ON brings its own sanitizers; leave PSFC_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -46,8 +62,12 @@ add_subdirectory(libpso)
 add_subdirectory(libcdb)
 add_subdirectory(evaluator)
 
-if(BUILD_TESTING)
+if(PSFC_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(BUILD_TESTING)
   add_subdirectory(tests)
+  # The fuzz targets as ctest replays of the shipped files and the bad-input corpus.
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- Install: libraries, public headers, tools and a CMake package for find_package(psfc) ---

@@ -9,13 +9,34 @@
 
 #include <psfc/pso/pso.hpp>
 
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
-extern "C" void* __libc_realloc(void* pointer, std::size_t size);
-
 namespace {
 std::atomic<long> allocations{0};
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+#define PSFC_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PSFC_TEST_ASAN 1
+#endif
+#endif
+
+#ifdef PSFC_TEST_ASAN
+// Under AddressSanitizer malloc is ASan's and must stay so (a malloc of our own over
+// __libc_malloc hands ASan's free blocks it never allocated, and crashes before main). ASan
+// calls an installed hook on every allocation it makes instead (malloc, calloc, realloc and
+// operator new alike), so the same counter counts the same events.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                          void (*free_hook)(const volatile void*));
+namespace {
+void count_allocation(const volatile void*, std::size_t) { allocations.fetch_add(1, std::memory_order_relaxed); }
+void ignore_free(const volatile void*) {}
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
+}  // namespace
+#else
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* pointer, std::size_t size);
 
 extern "C" void* malloc(std::size_t size) {
   allocations.fetch_add(1, std::memory_order_relaxed);
@@ -29,6 +50,7 @@ extern "C" void* realloc(void* pointer, std::size_t size) {
   allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_realloc(pointer, size);
 }
+#endif
 
 namespace pso = psfc::pso;
 

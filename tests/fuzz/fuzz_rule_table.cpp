@@ -1,0 +1,27 @@
+// libFuzzer target: the rule-table loader (cdb::parse_json_text + cdb::rule_table_from_json, what
+// load_rule_table does after reading the file). A table the loader accepts must also pass
+// cdb::validate (the Controller's check), build a Controller, and survive a to_json round trip
+// unchanged: a table that loads once loads again.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_guard.hpp"
+#include "psfc/cdb/cdb.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace psfc;
+  return fuzz::run_guarded([&] {
+    const nlohmann::json doc = cdb::parse_json_text(fuzz::as_text(data, size), "fuzz-table.json");
+    const cdb::RuleTable table = cdb::rule_table_from_json(doc, "fuzz-table.json");
+    cdb::validate(table);  // std::invalid_argument here: the loader let a bad table through
+    const cdb::Controller controller(table);
+    (void)controller;
+    cdb::RuleTable again;
+    try {
+      again = cdb::rule_table_from_json(cdb::to_json(table), "round-trip");
+    } catch (const cdb::InputError& error) {
+      fuzz::finding((std::string("an accepted table does not load again: ") + error.what()).c_str());
+    }
+    if (!(again == table)) fuzz::finding("to_json round trip changed an accepted table");
+  });
+}
