@@ -162,6 +162,14 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& file) {
     const auto at = message.find("] ");
     if (at != std::string::npos) message = message.substr(at + 2);
     throw InputError(file, "", message);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e400) is out_of_range.406, not a parse_error; the
+    // parser stops on it, so the check's position is the number's JSON pointer (issue 7,
+    // found by tests/fuzz).
+    std::string message = e.what();
+    const auto at = message.find("] ");
+    if (at != std::string::npos) message = message.substr(at + 2);
+    throw InputError(file, check.child_pointer(), "expected a finite number (" + message + ")");
   }
 }
 

@@ -1,0 +1,49 @@
+// Regression tests for what the fuzzers found (tests/fuzz, issue 7): each input that crashed or
+// escaped a loader's documented error type, reduced to its essence, with the error the loader
+// must give now (an InputError naming the file and the JSON path of the fault).
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "psfc/cdb/json_input.hpp"
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/eval/field.hpp"
+
+namespace cdb = psfc::cdb;
+
+namespace {
+// The JSON path of the InputError `parse` throws; fails the test when it throws nothing or
+// anything else.
+template <class Parse>
+std::string input_error_path(Parse&& parse) {
+  try {
+    parse();
+  } catch (const cdb::InputError& error) {
+    CHECK(error.file() == "finding.json");
+    return error.json_path();
+  }
+  FAIL("no InputError");
+  return "";
+}
+}  // namespace
+
+// fuzz-checkpoint, crash-5899a611 (minimised by libFuzzer to the 5 bytes "8E820"): nlohmann's
+// parser rejects a number beyond the double range with out_of_range.406, not parse_error, and
+// it escaped every loader as a plain std::exception (the tools exited 1, naming no file).
+TEST_CASE("a number too large for a double is an InputError at its JSON path", "[fuzz][json]") {
+  CHECK(input_error_path([] { (void)cdb::parse_json_text("8E820", "finding.json"); }) == "");
+  CHECK(input_error_path([] { (void)cdb::parse_json_text(R"({"a": [1, -1e400]})", "finding.json"); }) == "/a/1");
+  CHECK(input_error_path([] { (void)cdb::parse_json_text(R"({"a": {"b~/": 2e999}})", "finding.json"); }) ==
+        "/a/b~0~1");
+  // The message says what was expected.
+  try {
+    (void)cdb::parse_json_text(R"({"time_limit_s": 1e400})", "finding.json");
+    FAIL("no InputError");
+  } catch (const cdb::InputError& error) {
+    CHECK(std::string(error.what()).find("finding.json: /time_limit_s: expected a finite number") == 0);
+  }
+  // Large but finite numbers still load.
+  CHECK(cdb::parse_json_text("1e308", "finding.json").get<double>() == 1e308);
+}
