@@ -1,5 +1,7 @@
 #include "checkpoint.hpp"
 
+#include <cstdint>
+
 #include "psfc/cdb/json_input.hpp"
 
 namespace psfc::tools {
@@ -22,6 +24,24 @@ Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& fi
   c.stages_done = r.value("stages_done");
   if (!c.stages_done.is_array() || c.stages_done.size() != c.stage) {
     r.fail("stages_done", "expected an array with one entry per finished stage");
+  }
+  // psfc-optimize adds up these counters of every finished stage on resume (issue 7: a summary
+  // without them escaped as a json out_of_range, found by fuzz-checkpoint).
+  for (std::size_t i = 0; i < c.stages_done.size(); ++i) {
+    const std::string at = cdb::json_pointer_append(r.pointer("stages_done"), i);
+    const nlohmann::json& summary = c.stages_done[i];
+    if (!summary.is_object()) {
+      throw cdb::InputError(file, at, "expected a stage summary object, got " + cdb::json_type_name(summary));
+    }
+    for (const char* key : {"evaluations", "cache_hits"}) {
+      const auto count = summary.find(key);
+      const bool whole_count = count != summary.end() && count->is_number_integer() &&
+                               (count->is_number_unsigned() || count->get<std::int64_t>() >= 0);
+      if (!whole_count) {
+        throw cdb::InputError(file, cdb::json_pointer_append(at, key),
+                              "expected the stage's count, a whole number >= 0");
+      }
+    }
   }
   c.log = r.string("log");
   c.elapsed_s = r.number("elapsed_s", cdb::kNonNegative);

@@ -14,7 +14,8 @@ set(_psfc_replay_inputs_rule-table ${PROJECT_SOURCE_DIR}/results/ffcr.json ${PRO
 set(_psfc_replay_inputs_field ${PROJECT_SOURCE_DIR}/experiments/fields)
 set(_psfc_replay_inputs_world ${PROJECT_SOURCE_DIR}/experiments/fields)
 set(_psfc_replay_inputs_experiment ${PROJECT_SOURCE_DIR}/experiments)
-set(_psfc_replay_inputs_checkpoint)
+# Findings that need this folder's staged experiment (the corpus's checkpoints belong to another).
+set(_psfc_replay_inputs_checkpoint ${CMAKE_CURRENT_SOURCE_DIR}/findings/checkpoint)
 
 set(_psfc_fuzzers)
 foreach(entry IN LISTS _psfc_fuzz_sources)

@@ -7,9 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "checkpoint.hpp"
 #include "psfc/cdb/json_input.hpp"
 #include "psfc/cdb/rule_table.hpp"
-#include "psfc/eval/field.hpp"
+#include "psfc/eval/experiment.hpp"
 
 namespace cdb = psfc::cdb;
 
@@ -46,4 +47,37 @@ TEST_CASE("a number too large for a double is an InputError at its JSON path", "
   }
   // Large but finite numbers still load.
   CHECK(cdb::parse_json_text("1e308", "finding.json").get<double>() == 1e308);
+}
+
+// fuzz-checkpoint, crash-485a401f (tests/fuzz/findings/checkpoint/fuzz-485a401f.json): a
+// checkpoint of the second stage whose finished stage's summary lacked "evaluations" (renamed
+// by the mutator). checkpoint_from_json accepted it, and psfc-optimize's resume then failed
+// with json out_of_range.403 "key 'evaluations' not found" (exit 1, no file, no path).
+TEST_CASE("a checkpoint's finished-stage summaries must carry their counters", "[fuzz][checkpoint]") {
+  const psfc::eval::Experiment e =
+      psfc::eval::load_experiment(PSFC_SOURCE_DIR "/tests/fuzz/checkpoint-experiment/staged.json");
+  REQUIRE(e.stages.size() == 2);
+  nlohmann::json good = {{"format", "psfc-checkpoint"},
+                         {"version", 1},
+                         {"experiment", "staged.json"},
+                         {"experiment_hash", e.hash},
+                         {"stage", 1},
+                         {"swarm", nullptr},
+                         {"table", cdb::to_json(e.base_table)},
+                         {"stages_done", nlohmann::json::array({nlohmann::json{{"evaluations", 12}, {"cache_hits", 3}}})},
+                         {"log", "stage,bbc\n"},
+                         {"elapsed_s", 0.25}};
+  REQUIRE(psfc::tools::checkpoint_from_json(good, "finding.json", e).stages_done.size() == 1);
+
+  const auto path_of = [&](const nlohmann::json& summary) {
+    nlohmann::json bad = good;
+    bad["stages_done"][0] = summary;
+    return input_error_path([&] { (void)psfc::tools::checkpoint_from_json(bad, "finding.json", e); });
+  };
+  CHECK(path_of({{"codesations", 12}, {"cache_hits", 3}}) == "/stages_done/0/evaluations");
+  CHECK(path_of({{"evaluations", 12}}) == "/stages_done/0/cache_hits");
+  CHECK(path_of({{"evaluations", -1}, {"cache_hits", 3}}) == "/stages_done/0/evaluations");
+  CHECK(path_of({{"evaluations", 12}, {"cache_hits", "3"}}) == "/stages_done/0/cache_hits");
+  CHECK(path_of({{"evaluations", 1.5}, {"cache_hits", 3}}) == "/stages_done/0/evaluations");
+  CHECK(path_of(7) == "/stages_done/0");
 }
