@@ -30,7 +30,10 @@ struct Checkpoint {
 };
 
 /// Checks `doc` (read from `file`) against experiment `e`; throws cdb::InputError naming the file
-/// and JSON path of the first fault. The swarm state is checked by Swarm::from_state, later.
+/// and JSON path of the first fault. Each finished stage's summary must be an object with
+/// whole-number "evaluations" and "cache_hits" (the resumed run adds them up); its other members
+/// are copied into the table's provenance unchecked. The swarm state is checked by
+/// Swarm::from_state, later.
 [[nodiscard]] Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& file,
                                               const eval::Experiment& e);
 

@@ -42,7 +42,8 @@ class InputError : public std::runtime_error {
 };
 
 // Reads and parses a JSON file. A missing file, a directory, an unreadable file, a parse error
-// (reported with line and column) or a key given twice in one object give InputError.
+// (reported with line and column), a number beyond the range of a double (reported at its JSON
+// pointer) or a key given twice in one object give InputError.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Parses JSON text with the same checks; `file` only names the source in errors.
