@@ -1,7 +1,7 @@
 // libFuzzer target: the rule-table loader (cdb::parse_json_text + cdb::rule_table_from_json, what
 // load_rule_table does after reading the file). A table the loader accepts must also pass
 // cdb::validate (the Controller's check), build a Controller, and survive a to_json round trip
-// unchanged: a table that loads once loads again.
+// unchanged but for from_file: a table that loads once loads again, with the same rules.
 #include <cstddef>
 #include <cstdint>
 
@@ -22,6 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const cdb::InputError& error) {
       fuzz::finding((std::string("an accepted table does not load again: ") + error.what()).c_str());
     }
+    // to_json writes all eight bbcs (rule_table.hpp), so the reread table has every from_file
+    // set; which bbcs came from the base is the one thing the round trip may change.
+    again.from_file = table.from_file;
     if (!(again == table)) fuzz::finding("to_json round trip changed an accepted table");
   });
 }
