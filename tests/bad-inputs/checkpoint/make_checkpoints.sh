@@ -19,7 +19,7 @@ status=0
 PSFC_TEST_INTERRUPT_AFTER=3 "$exe" good/experiment.json --quiet --output "$tmp/table.json" --log "$tmp/log.csv" 2>/dev/null || status=$?
 [ "$status" = 130 ] || { echo "psfc-optimize did not stop with a checkpoint (status $status)" >&2; exit 1; }
 cp "$tmp/table.json.checkpoint.json" good/checkpoint.json
-rm -f ./*.expect ./*.json
+find . -maxdepth 1 \( -name "*.json" -o -name "*.expect" \) ! -name "fuzz-*" -delete  # the fuzzers' finds stay
 python3 - <<'PY'
 import copy, json
 
