@@ -90,6 +90,7 @@ SwarmSettings read_swarm(JsonObjectReader r) {
   s.informants = count_or(r, "informants", s.informants, 1);
   s.velocity_clamp = r.number_or("velocity_clamp", s.velocity_clamp);
   s.bounds = enum_at<pso::BoundHandling>(kBoundNames, r.choice_or("bounds", "absorb", kBoundNames));
+  s.mutation_probability = r.number_or("mutation_probability", s.mutation_probability, {.min = 0.0, .max = 1.0});
   s.seed_base = r.boolean_or("seed_base", s.seed_base);
   s.cache = r.boolean_or("cache", s.cache);
   r.finish();
@@ -114,6 +115,8 @@ nlohmann::json swarm_json(const SwarmSettings& s) {
                       {"cache", s.cache}};
   j["cognitive"] = s.cognitive ? nlohmann::json(*s.cognitive) : nlohmann::json(nullptr);
   j["social"] = s.social ? nlohmann::json(*s.social) : nlohmann::json(nullptr);
+  // Added after results were committed under these hashes: absent while off keeps them valid.
+  if (s.mutation_probability != 0.0) j["mutation_probability"] = s.mutation_probability;
   return j;
 }
 
@@ -318,6 +321,7 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   o.informants = s.informants;
   o.velocity_clamp = s.velocity_clamp;
   o.bounds = s.bounds;
+  o.mutation_probability = s.mutation_probability;
   o.stopping.max_iterations = s.iterations;
   o.stopping.max_evaluations = s.evaluation_budget;
   o.stopping.stall_iterations = s.stall_iterations;

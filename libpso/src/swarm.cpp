@@ -48,6 +48,8 @@ void check_options(const Problem& problem, const Options& o) {
         !(o.learning_probability_max >= 0.0 && o.learning_probability_max <= 1.0))
       bad("learning_probability_min and learning_probability_max must be in [0, 1]");
   }
+  if (!(o.mutation_probability >= 0.0 && o.mutation_probability <= 1.0))
+    bad("mutation_probability must be in [0, 1]");
   if (std::isnan(o.stopping.target_fitness)) bad("stopping.target_fitness must not be NaN");
   if (!(o.stopping.wall_time_s >= 0.0)) bad("stopping.wall_time_s must be >= 0");
   if (o.initial_positions.size() > o.swarm_size)
@@ -447,6 +449,37 @@ void Swarm::move_particles() {
       with_bounds.template operator()<VelocityRule::comprehensive_learning>();
       break;
   }
+  if (options_.mutation_probability > 0.0) mutate_integer_coordinates();
+}
+
+void Swarm::mutate_integer_coordinates() noexcept {
+  // Turbulence (Options::mutation_probability): with probability p an integer coordinate jumps to
+  // another value of its range, uniformly, so a converged swarm keeps trying single-code changes
+  // of the vectors it holds, as an evolution strategy's mutation does. One uniform per integer
+  // coordinate, particle by particle, from the swarm's own generator: the stream does not depend
+  // on how the batch is evaluated.
+  const double probability = options_.mutation_probability;
+  Random random = random_;
+  const std::size_t n = size_, dim = dimension_;
+  double* decoded = decoded_.data();  // column-major: the move already wrote this iteration's batch
+  for (std::size_t i = 0; i < n; ++i) {
+    double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
+    double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
+    for (std::size_t d = 0; d < dim; ++d) {
+      if (!is_integer_[d]) continue;
+      if (!(random.uniform() < probability)) continue;
+      const double lo = problem_.variables[d].lower, hi = problem_.variables[d].upper;
+      const auto others = static_cast<std::uint64_t>(hi - lo);  // values other than the current
+      if (others == 0) continue;
+      const double current = decode_integer(x[d], lo, hi);
+      double value = lo + static_cast<double>(random.below(others));
+      if (value >= current) value += 1.0;  // skip the current value: every other one equally likely
+      x[d] = value;
+      v[d] = 0.0;
+      decoded[d * n + i] = value;
+    }
+  }
+  random_ = random;
 }
 
 #if PSFC_PSO_AVX2_DISPATCH

@@ -57,6 +57,31 @@ TEST_CASE("stepping a swarm allocates nothing, for every rule, topology and boun
   CHECK(swarm.best().fitness < 1.0);  // it did work
 }
 
+TEST_CASE("stepping an integer swarm with mutation allocates nothing, for every rule") {
+  const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
+                             pso::VelocityRule::comprehensive_learning);
+  const auto bounds = GENERATE(pso::BoundHandling::absorb, pso::BoundHandling::random);
+  pso::Options options;
+  options.velocity = rule;
+  options.topology = pso::Topology::ring;
+  options.bounds = bounds;
+  options.inertia = pso::InertiaSchedule::sigmoid;
+  options.mutation_probability = 0.1;
+  options.cache = false;  // the cache's map grows by design; the update itself must not
+  options.stopping.max_iterations = 200;
+  const auto distance = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) f(i) = (x.row(i).array() - 1.0).abs().sum();
+  };
+  pso::Swarm swarm(pso::Problem::integer(20, -1, 1, distance), options);
+  swarm.step();
+  const long before = allocations.load();
+  while (!swarm.done()) swarm.step();
+  const long during = allocations.load() - before;
+  INFO(pso::to_string(rule) << " / " << pso::to_string(bounds));
+  CHECK(during == 0);
+  CHECK(swarm.best().fitness <= 2.0);  // it did work (20 codes, 13 or so wrong at random)
+}
+
 TEST_CASE("the counter sees allocations (the test can fail)") {
   const long before = allocations.load();
   Eigen::VectorXd v(1000);

@@ -63,6 +63,10 @@ struct SwarmSettings {
   std::size_t informants = 3;          ///< "informants": adaptive_random only
   double velocity_clamp = 0.2;         ///< "velocity_clamp": fraction of the range; <= 0 = none
   pso::BoundHandling bounds = pso::BoundHandling::absorb;  ///< "bounds"
+  /// "mutation_probability": per integer coordinate per iteration, in [0, 1]; 0 = off
+  /// (pso::Options::mutation_probability). Enters the experiment hash only when nonzero, so
+  /// experiments without it keep their hashes.
+  double mutation_probability = 0.0;
   bool seed_base = true;               ///< "seed_base": the base table's codes are particle 0
   bool cache = true;                   ///< "cache": evaluate each distinct code vector once
 };

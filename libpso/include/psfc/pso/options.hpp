@@ -121,6 +121,15 @@ struct Options {
   /// integer dimensions) given to the first particles instead of random ones, e.g. a known rule
   /// set, so the result is never worse than it (SPEC §5).
   std::vector<std::vector<double>> initial_positions;
+  /// Mutation (turbulence) of integer dimensions, per coordinate per iteration, in [0, 1]; 0 = off
+  /// (the default: no draw is made, every run is bit-identical to one without the option).
+  /// After each move, every integer coordinate of every particle is, with this probability,
+  /// reset to a different value of its range drawn uniformly (the centre of that value's
+  /// basin) and its velocity component zeroed; continuous dimensions are never mutated. Draws
+  /// come from the swarm's generator in particle and dimension order, after the move. Not in
+  /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
+  /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
+  double mutation_probability = 0.0;
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.
   bool cache = true;

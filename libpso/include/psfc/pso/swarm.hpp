@@ -75,6 +75,7 @@ class Swarm {
   void move_with_avx2(double w);  // x86-64 only: move_with compiled for AVX2
   template <VelocityRule kRule, BoundHandling kBounds>
   void dispatch_move(double w);
+  void mutate_integer_coordinates() noexcept;
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
