@@ -23,6 +23,7 @@ const std::vector<std::string> kInertiaNames = {"constant", "linear", "sigmoid"}
 const std::vector<std::string> kTopologyNames = {"global_best", "ring", "von_neumann",
                                                  "adaptive_random"};
 const std::vector<std::string> kBoundNames = {"absorb", "reflect", "random"};
+const std::vector<std::string> kMutationCentreNames = {"position", "personal_best"};
 
 template <class Enum>
 Enum enum_at(const std::vector<std::string>& names, const std::string& name) {
@@ -91,6 +92,8 @@ SwarmSettings read_swarm(JsonObjectReader r) {
   s.velocity_clamp = r.number_or("velocity_clamp", s.velocity_clamp);
   s.bounds = enum_at<pso::BoundHandling>(kBoundNames, r.choice_or("bounds", "absorb", kBoundNames));
   s.mutation_probability = r.number_or("mutation_probability", s.mutation_probability, {.min = 0.0, .max = 1.0});
+  s.mutation_centre = enum_at<pso::MutationCentre>(
+      kMutationCentreNames, r.choice_or("mutation_centre", "position", kMutationCentreNames));
   s.seed_base = r.boolean_or("seed_base", s.seed_base);
   s.cache = r.boolean_or("cache", s.cache);
   r.finish();
@@ -117,6 +120,7 @@ nlohmann::json swarm_json(const SwarmSettings& s) {
   j["social"] = s.social ? nlohmann::json(*s.social) : nlohmann::json(nullptr);
   // Added after results were committed under these hashes: absent while off keeps them valid.
   if (s.mutation_probability != 0.0) j["mutation_probability"] = s.mutation_probability;
+  if (s.mutation_centre != pso::MutationCentre::position) j["mutation_centre"] = pso::to_string(s.mutation_centre);
   return j;
 }
 
@@ -322,6 +326,7 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   o.velocity_clamp = s.velocity_clamp;
   o.bounds = s.bounds;
   o.mutation_probability = s.mutation_probability;
+  o.mutation_centre = s.mutation_centre;
   o.stopping.max_iterations = s.iterations;
   o.stopping.max_evaluations = s.evaluation_budget;
   o.stopping.stall_iterations = s.stall_iterations;

@@ -41,6 +41,14 @@ std::string_view to_string(BoundHandling bounds) noexcept {
   return "?";
 }
 
+std::string_view to_string(MutationCentre centre) noexcept {
+  switch (centre) {
+    case MutationCentre::position: return "position";
+    case MutationCentre::personal_best: return "personal_best";
+  }
+  return "?";
+}
+
 std::string_view to_string(StopReason reason) noexcept {
   switch (reason) {
     case StopReason::running: return "running";

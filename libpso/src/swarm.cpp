@@ -462,15 +462,27 @@ void Swarm::mutate_integer_coordinates() noexcept {
   Random random = random_;
   const std::size_t n = size_, dim = dimension_;
   double* decoded = decoded_.data();  // column-major: the move already wrote this iteration's batch
+  const bool from_personal_best = options_.mutation_centre == MutationCentre::personal_best;
   for (std::size_t i = 0; i < n; ++i) {
     double* x = positions_.row(static_cast<Eigen::Index>(i)).data();
     double* v = velocities_.row(static_cast<Eigen::Index>(i)).data();
+    const double* best = personal_best_.row(static_cast<Eigen::Index>(i)).data();
+    bool returned = false;  // personal_best: x already holds the personal best's codes
     for (std::size_t d = 0; d < dim; ++d) {
       if (!is_integer_[d]) continue;
       if (!(random.uniform() < probability)) continue;
       const double lo = problem_.variables[d].lower, hi = problem_.variables[d].upper;
       const auto others = static_cast<std::uint64_t>(hi - lo);  // values other than the current
       if (others == 0) continue;
+      if (from_personal_best && !returned) {
+        for (std::size_t e = 0; e < dim; ++e) {
+          if (!is_integer_[e]) continue;
+          x[e] = decode_integer(best[e], problem_.variables[e].lower, problem_.variables[e].upper);
+          v[e] = 0.0;
+          decoded[e * n + i] = x[e];
+        }
+        returned = true;
+      }
       const double current = decode_integer(x[d], lo, hi);
       double value = lo + static_cast<double>(random.below(others));
       if (value >= current) value += 1.0;  // skip the current value: every other one equally likely

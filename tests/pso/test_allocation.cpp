@@ -61,12 +61,14 @@ TEST_CASE("stepping an integer swarm with mutation allocates nothing, for every 
   const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
                              pso::VelocityRule::comprehensive_learning);
   const auto bounds = GENERATE(pso::BoundHandling::absorb, pso::BoundHandling::random);
+  const auto centre = GENERATE(pso::MutationCentre::position, pso::MutationCentre::personal_best);
   pso::Options options;
   options.velocity = rule;
   options.topology = pso::Topology::ring;
   options.bounds = bounds;
   options.inertia = pso::InertiaSchedule::sigmoid;
   options.mutation_probability = 0.1;
+  options.mutation_centre = centre;
   options.cache = false;  // the cache's map grows by design; the update itself must not
   options.stopping.max_iterations = 200;
   const auto distance = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
@@ -77,7 +79,7 @@ TEST_CASE("stepping an integer swarm with mutation allocates nothing, for every 
   const long before = allocations.load();
   while (!swarm.done()) swarm.step();
   const long during = allocations.load() - before;
-  INFO(pso::to_string(rule) << " / " << pso::to_string(bounds));
+  INFO(pso::to_string(rule) << " / " << pso::to_string(bounds) << " / " << pso::to_string(centre));
   CHECK(during == 0);
   CHECK(swarm.best().fitness <= 2.0);  // it did work (20 codes, 13 or so wrong at random)
 }

@@ -12,7 +12,8 @@ using nlohmann::json;
 
 namespace {
 // The robot optimiser's integer setting (inertia, sigmoid, ring).
-Options integer_options(std::uint64_t seed, double mutation) {
+Options integer_options(std::uint64_t seed, double mutation,
+                        MutationCentre centre = MutationCentre::position) {
   Options o;
   o.velocity = VelocityRule::inertia;
   o.inertia = InertiaSchedule::sigmoid;
@@ -22,6 +23,7 @@ Options integer_options(std::uint64_t seed, double mutation) {
   o.stopping.max_iterations = 1000;
   o.stopping.target_fitness = 0.0;
   o.mutation_probability = mutation;
+  o.mutation_centre = centre;
   return o;
 }
 
@@ -63,6 +65,7 @@ TEST_CASE("mutation_probability 0 (the default) leaves the run bit-identical") {
 TEST_CASE("with mutation, integer codes stay integral and in range, continuous ones in the box") {
   const auto bounds = GENERATE(BoundHandling::absorb, BoundHandling::reflect, BoundHandling::random);
   const double probability = GENERATE(0.05, 1.0);
+  const auto centre = GENERATE(MutationCentre::position, MutationCentre::personal_best);
   Problem problem;
   problem.variables = {{-1, 1, VariableKind::integer},
                        {0, 4, VariableKind::integer},
@@ -90,9 +93,10 @@ TEST_CASE("with mutation, integer codes stay integral and in range, continuous o
   o.swarm_size = 10;
   o.stopping.max_iterations = 200;
   o.mutation_probability = probability;
+  o.mutation_centre = centre;
   Swarm swarm(problem, o);
   swarm.run();
-  INFO(to_string(bounds) << ", p = " << probability);
+  INFO(to_string(bounds) << ", p = " << probability << ", " << to_string(centre));
   CHECK(rows == 2000);
   CHECK(violations == 0);
   // After convergence to b = 2 only mutation visits the other values: all of them, and with
@@ -102,8 +106,9 @@ TEST_CASE("with mutation, integer codes stay integral and in range, continuous o
 }
 
 TEST_CASE("mutation: save at iteration k and resume equals the uninterrupted run") {
+  const auto centre = GENERATE(MutationCentre::position, MutationCentre::personal_best);
   const Problem p = Problem::integer(10, -1, 1, trap);
-  Options o = integer_options(3, 0.05);
+  Options o = integer_options(3, 0.05, centre);
   o.stopping.target_fitness = -1.0;  // never met: the run goes its 120 iterations
   o.stopping.max_iterations = 120;
   const Result whole = Swarm(p, o).run();
@@ -111,16 +116,17 @@ TEST_CASE("mutation: save at iteration k and resume equals the uninterrupted run
     Swarm first(p, o);
     for (std::size_t i = 0; i < k; ++i) first.step();
     Swarm second = Swarm::from_state(p, o, json::parse(first.state_json().dump()));
-    INFO("saved at " << k);
+    INFO(to_string(centre) << ", saved at " << k);
     CHECK(test::same_result(whole, second.run()));
   }
 }
 
 TEST_CASE("mutation gets the swarm out of a deceptive integer trap that holds the plain swarm") {
+  const auto centre = GENERATE(MutationCentre::position, MutationCentre::personal_best);
   for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
-    INFO("seed " << seed);
+    INFO(to_string(centre) << ", seed " << seed);
     const Result plain = minimize(Problem::integer(10, -1, 1, trap), integer_options(seed, 0.0));
-    const Result mutated = minimize(Problem::integer(10, -1, 1, trap), integer_options(seed, 0.05));
+    const Result mutated = minimize(Problem::integer(10, -1, 1, trap), integer_options(seed, 0.05, centre));
     CHECK(plain.best_fitness == 1.0);  // stuck at the all −1 vector
     CHECK(plain.stop_reason == StopReason::max_iterations);
     CHECK(mutated.best_fitness == 0.0);

@@ -67,6 +67,9 @@ struct SwarmSettings {
   /// (pso::Options::mutation_probability). Enters the experiment hash only when nonzero, so
   /// experiments without it keep their hashes.
   double mutation_probability = 0.0;
+  /// "mutation_centre": "position" or "personal_best" (pso::MutationCentre); in the hash only
+  /// when not "position".
+  pso::MutationCentre mutation_centre = pso::MutationCentre::position;
   bool seed_base = true;               ///< "seed_base": the base table's codes are particle 0
   bool cache = true;                   ///< "cache": evaluate each distinct code vector once
 };

@@ -65,6 +65,16 @@ enum class BoundHandling {
   random,   ///< redraw the coordinate uniformly in its range and zero that velocity component
 };
 
+/// What a mutation (Options::mutation_probability) changes.
+enum class MutationCentre {
+  position,       ///< the selected codes of the particle's current position jump; the rest stay
+  /// A particle with at least one selected code first returns to its personal best (every
+  /// integer coordinate, velocity zeroed there) and the selected codes then jump away from the
+  /// personal best's: it evaluates a neighbour of its best vector, as an evolution strategy's
+  /// offspring is a mutated parent.
+  personal_best,
+};
+
 /// When a run ends; the first criterion met wins. Each has an "off" value, the default.
 struct Stopping {
   std::size_t max_iterations = 0;   ///< iterations (one batch each); 0 = off
@@ -130,6 +140,7 @@ struct Options {
   /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
   /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
   double mutation_probability = 0.0;
+  MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.
   bool cache = true;
@@ -139,5 +150,6 @@ std::string_view to_string(VelocityRule rule) noexcept;
 std::string_view to_string(InertiaSchedule schedule) noexcept;
 std::string_view to_string(Topology topology) noexcept;
 std::string_view to_string(BoundHandling bounds) noexcept;
+std::string_view to_string(MutationCentre centre) noexcept;
 
 }  // namespace psfc::pso
