@@ -139,6 +139,11 @@ struct Options {
   /// come from the swarm's generator in particle and dimension order, after the move. Not in
   /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
   /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
+  /// Measured (`psfc-baseline rules`, budget 2,950, results/baseline-rules/notes.md "Mutation"):
+  /// on bbc7 seeds 1..10 every setting tried lowers the robot swarm's median (8.628 without;
+  /// best 8.073 with p = 0.05 and MutationCentre::personal_best) but none reaches GN_ESCH's
+  /// 7.875, and on the held-out seeds 11..20 that setting gives 8.660 against 8.661 without. Off
+  /// by default because no setting beat ESCH on both seed sets.
   double mutation_probability = 0.0;
   MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
