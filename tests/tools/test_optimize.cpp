@@ -327,3 +327,29 @@ TEST_CASE("the experiment hash covers the fields' contents and the seed but not 
   write_text(dir / "f.json", field_json.dump(2));
   CHECK(psfc::eval::load_experiment(dir / "a.json").hash != a);
 }
+
+TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm options; off keeps the hash") {
+  const fs::path dir = fresh_dir("optimize-mutation");
+  fs::copy_file(kFields / "field04.json", dir / "f.json");
+  const auto experiment = [](const std::string& swarm) {
+    return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + swarm +
+           R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
+  };
+  write_text(dir / "plain.json", experiment(""));
+  write_text(dir / "off.json", experiment(R"(, "mutation_probability": 0, "mutation_centre": "position")"));
+  write_text(dir / "on.json", experiment(R"(, "mutation_probability": 0.05, "mutation_centre": "personal_best")"));
+  const auto plain = psfc::eval::load_experiment(dir / "plain.json");
+  const auto off = psfc::eval::load_experiment(dir / "off.json");
+  const auto on = psfc::eval::load_experiment(dir / "on.json");
+  // Written out at their defaults the keys change nothing, so the committed results keep their
+  // hashes; set, they are part of it.
+  CHECK(off.hash == plain.hash);
+  CHECK(on.hash != plain.hash);
+  const auto plain_options = psfc::eval::swarm_options(plain.stages.at(0), plain.base_table);
+  const auto on_options = psfc::eval::swarm_options(on.stages.at(0), on.base_table);
+  CHECK(plain_options.mutation_probability == 0.0);
+  CHECK(plain_options.mutation_centre == psfc::pso::MutationCentre::position);
+  CHECK(on_options.mutation_probability == 0.05);
+  CHECK(on_options.mutation_centre == psfc::pso::MutationCentre::personal_best);
+}
