@@ -65,6 +65,16 @@ enum class BoundHandling {
   random,   ///< redraw the coordinate uniformly in its range and zero that velocity component
 };
 
+/// What a mutation (Options::mutation_probability) changes.
+enum class MutationCentre {
+  position,       ///< the selected codes of the particle's current position jump; the rest stay
+  /// A particle with at least one selected code first returns to its personal best (every
+  /// integer coordinate, velocity zeroed there) and the selected codes then jump away from the
+  /// personal best's: it evaluates a neighbour of its best vector, as an evolution strategy's
+  /// offspring is a mutated parent.
+  personal_best,
+};
+
 /// When a run ends; the first criterion met wins. Each has an "off" value, the default.
 struct Stopping {
   std::size_t max_iterations = 0;   ///< iterations (one batch each); 0 = off
@@ -121,6 +131,21 @@ struct Options {
   /// integer dimensions) given to the first particles instead of random ones, e.g. a known rule
   /// set, so the result is never worse than it (SPEC §5).
   std::vector<std::vector<double>> initial_positions;
+  /// Mutation (turbulence) of integer dimensions, per coordinate per iteration, in [0, 1]; 0 = off
+  /// (the default: no draw is made, every run is bit-identical to one without the option).
+  /// After each move, every integer coordinate of every particle is, with this probability,
+  /// reset to a different value of its range drawn uniformly (the centre of that value's
+  /// basin) and its velocity component zeroed; continuous dimensions are never mutated. Draws
+  /// come from the swarm's generator in particle and dimension order, after the move. Not in
+  /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
+  /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
+  /// Measured (`psfc-baseline rules`, budget 2,950, results/baseline-rules/notes.md "Mutation"):
+  /// on bbc7 seeds 1..10 every setting tried lowers the robot swarm's median (8.628 without;
+  /// best 8.073 with p = 0.05 and MutationCentre::personal_best) but none reaches GN_ESCH's
+  /// 7.875, and on the held-out seeds 11..20 that setting gives 8.660 against 8.661 without. Off
+  /// by default because no setting beat ESCH on both seed sets.
+  double mutation_probability = 0.0;
+  MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.
   bool cache = true;
@@ -130,5 +155,6 @@ std::string_view to_string(VelocityRule rule) noexcept;
 std::string_view to_string(InertiaSchedule schedule) noexcept;
 std::string_view to_string(Topology topology) noexcept;
 std::string_view to_string(BoundHandling bounds) noexcept;
+std::string_view to_string(MutationCentre centre) noexcept;
 
 }  // namespace psfc::pso
