@@ -17,12 +17,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <random>
-#include <regex>
 #include <set>
 #include <string>
 #include <thread>
@@ -114,6 +114,18 @@ struct Tally {
   void add(State s) { (s == State::old_file ? old_file : s == State::new_file ? new_file : absent)++; }
 };
 
+// True when `name` is `output` + ".tmp.<digits>.<digits>", the atomic writer's temporary name.
+bool is_temporary_of(const std::string& name, const std::string& output) {
+  const std::string prefix = output + ".tmp.";
+  if (name.rfind(prefix, 0) != 0) return false;
+  const std::string rest = name.substr(prefix.size());
+  const std::size_t dot = rest.find('.');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
+  return dot != std::string::npos && digits(rest.substr(0, dot)) && digits(rest.substr(dot + 1));
+}
+
 // Every file in `dir` other than `outputs` must be one of their atomic-write temporaries;
 // removes them and returns the outputs that had one (the writes the kill interrupted).
 std::set<std::string> temporaries(const fs::path& dir, const std::vector<std::string>& outputs) {
@@ -123,7 +135,7 @@ std::set<std::string> temporaries(const fs::path& dir, const std::vector<std::st
     if (std::find(outputs.begin(), outputs.end(), name) != outputs.end()) continue;
     bool temporary = false;
     for (const std::string& o : outputs) {
-      if (std::regex_match(name, std::regex(std::regex_replace(o, std::regex("\\."), "\\.") + "\\.tmp\\.[0-9]+\\.[0-9]+"))) {
+      if (is_temporary_of(name, o)) {
         temporary = true;
         interrupted.insert(o);
       }
