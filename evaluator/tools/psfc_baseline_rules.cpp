@@ -3,6 +3,8 @@
 
 #include "psfc_baseline_rules.hpp"
 
+#include "command_line.hpp"
+
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -202,8 +204,8 @@ CLI::App* add_rules_command(CLI::App& app, RulesOptions& o) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--methods", o.methods, "methods to run (default: all)")->check(CLI::IsMember(rules_method_names()));
-  cmd->add_option("--threads", o.threads, "OpenMP threads, 0 = all (the results do not depend on it)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o.threads, "OpenMP threads, >= 1 (default: all cores; the results do not depend on it)")
+      ->check(tools::whole_number_at_least(1));
   cmd->add_flag("--json", o.json, "print one JSON object: methods, optimum, runs, provenance");
   return cmd;
 }

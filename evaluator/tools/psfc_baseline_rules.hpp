@@ -28,7 +28,7 @@ struct RulesOptions {
   std::size_t seeds = 10;          ///< runs per method, seeds first_seed .. first_seed + seeds − 1 (0: none)
   std::uint64_t first_seed = 1;    ///< first seed (11 for the held-out check of a choice made on 1..10)
   std::vector<std::string> methods;  ///< methods to run; empty = all (rules_method_names())
-  std::optional<int> threads;      ///< OpenMP threads, 0 = all (results do not depend on it)
+  std::optional<int> threads;      ///< OpenMP threads, >= 1; unset = all cores (results do not depend on it)
   bool json = false;               ///< one JSON object instead of the text report
   std::string command_line;        ///< the command as typed, for the provenance
 };

@@ -317,6 +317,10 @@ TEST_CASE("command-line misuse of every tool exits 2 with a usage line and write
       {baseline, "functions --seeds"},
       {baseline, "functions --first-seed abc"},
       {baseline, "functions --functions no-such-function"},
+      {baseline, "rules " + experiment + " --threads 0", "--threads: expected a whole number >= 1, got \"0\""},
+      {baseline, "rules " + experiment + " --budget 0"},
+      {baseline, "rules " + experiment + " --methods no-such-method"},
+      {baseline, "rules"},                              // no experiment
       {bench, "--bogus"},
       {bench, "--seconds -1"},
       {bench, "--seconds abc"},
