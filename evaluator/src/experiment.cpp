@@ -94,6 +94,7 @@ SwarmSettings read_swarm(JsonObjectReader r) {
   s.mutation_probability = r.number_or("mutation_probability", s.mutation_probability, {.min = 0.0, .max = 1.0});
   s.mutation_centre = enum_at<pso::MutationCentre>(
       kMutationCentreNames, r.choice_or("mutation_centre", "position", kMutationCentreNames));
+  s.local_search_stall = count_or(r, "local_search_stall", s.local_search_stall, 0);
   s.seed_base = r.boolean_or("seed_base", s.seed_base);
   s.cache = r.boolean_or("cache", s.cache);
   r.finish();
@@ -121,6 +122,7 @@ nlohmann::json swarm_json(const SwarmSettings& s) {
   // Added after results were committed under these hashes: absent while off keeps them valid.
   if (s.mutation_probability != 0.0) j["mutation_probability"] = s.mutation_probability;
   if (s.mutation_centre != pso::MutationCentre::position) j["mutation_centre"] = pso::to_string(s.mutation_centre);
+  if (s.local_search_stall != 0) j["local_search_stall"] = s.local_search_stall;
   return j;
 }
 
@@ -327,6 +329,7 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   o.bounds = s.bounds;
   o.mutation_probability = s.mutation_probability;
   o.mutation_centre = s.mutation_centre;
+  o.local_search_stall = s.local_search_stall;
   o.stopping.max_iterations = s.iterations;
   o.stopping.max_evaluations = s.evaluation_budget;
   o.stopping.stall_iterations = s.stall_iterations;

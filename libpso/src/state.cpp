@@ -147,6 +147,8 @@ nlohmann::json Swarm::state_json() const {
     s["exemplars"] = std::move(exemplars);
     s["learning_stall"] = learning_stall_;
   }
+  if (options_.local_search_stall > 0)
+    s["local_search"] = {{"descending", descending_}, {"best_polished", best_polished_}};
   json cache = json::array();
   for (const auto& [key, fitness] : cache_) cache.push_back({{"position", key}, {"fitness", number(fitness)}});
   s["cache"] = std::move(cache);
@@ -258,6 +260,16 @@ Swarm Swarm::from_state(Problem problem, Options options, const nlohmann::json& 
     const json& stall = read_array(member(s, "", "learning_stall"), "/learning_stall", swarm.size_);
     for (std::size_t i = 0; i < swarm.size_; ++i)
       swarm.learning_stall_[i] = read_count(stall[i], "/learning_stall/" + std::to_string(i));
+  }
+
+  if (swarm.options_.local_search_stall > 0) {
+    const json& local = member(s, "", "local_search");
+    for (const auto& [key, flag] : {std::pair<const char*, bool*>{"descending", &swarm.descending_},
+                                    std::pair<const char*, bool*>{"best_polished", &swarm.best_polished_}}) {
+      const json& value = member(local, "/local_search", key);
+      if (!value.is_boolean()) throw StateError(std::string("/local_search/") + key, "expected true or false");
+      *flag = value.get<bool>();
+    }
   }
 
   const json& cache = member(s, "", "cache");

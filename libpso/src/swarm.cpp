@@ -50,6 +50,8 @@ void check_options(const Problem& problem, const Options& o) {
   }
   if (!(o.mutation_probability >= 0.0 && o.mutation_probability <= 1.0))
     bad("mutation_probability must be in [0, 1]");
+  if (o.local_search_stall > 0 && !problem.all_integer())
+    bad("local_search_stall needs an all-integer problem (it searches one-coordinate changes)");
   if (std::isnan(o.stopping.target_fitness)) bad("stopping.target_fitness must not be NaN");
   if (!(o.stopping.wall_time_s >= 0.0)) bad("stopping.wall_time_s must be >= 0");
   if (o.initial_positions.size() > o.swarm_size)
@@ -198,8 +200,15 @@ Swarm::Swarm(Problem problem, Options options)
   decoded_.resize(size_, dimension_);
   fitness_ = Eigen::VectorXd::Zero(size_);
   evaluated_.assign(size_, 0);
-  batch_.resize(size_, dimension_);
-  batch_fitness_.resize(size_);
+  std::size_t neighbour_count = 0;
+  if (options_.local_search_stall > 0)
+    for (const auto& v : problem_.variables) neighbour_count += static_cast<std::size_t>(v.upper - v.lower);
+  neighbours_.resize(static_cast<Eigen::Index>(neighbour_count), dimension_);
+  neighbour_fitness_.resize(static_cast<Eigen::Index>(neighbour_count));
+  neighbour_evaluated_.assign(neighbour_count, 0);
+  neighbour_row_.assign(neighbour_count, 0);
+  batch_.resize(std::max(size_, neighbour_count), dimension_);
+  batch_fitness_.resize(std::max(size_, neighbour_count));
   batch_row_.assign(size_, 0);
   key_.assign(dimension_, 0);
   local_best_.assign(size_, 0);
@@ -737,28 +746,36 @@ void Swarm::evaluate_batch() {
     return;
   }
 
-  // Cached all-integer problem: only distinct, never seen vectors reach the batch function.
+  evaluations_ += evaluate_cached(decoded_, size_, fitness_, evaluated_, batch_row_);
+}
+
+// Cached all-integer rows: only distinct, never seen vectors reach the batch function, in the
+// order of their first row; rows past the evaluation budget are not evaluated. Returns the
+// distinct evaluations made and counts the cache hits.
+std::size_t Swarm::evaluate_cached(const Eigen::MatrixXd& candidates, std::size_t count, Eigen::VectorXd& fitness,
+                                   std::vector<char>& evaluated, std::vector<std::ptrdiff_t>& batch_row) {
+  const std::size_t budget = options_.stopping.max_evaluations;
   std::size_t m = 0;
-  for (std::size_t i = 0; i < size_; ++i) {
-    for (std::size_t d = 0; d < dimension_; ++d) key_[d] = static_cast<std::int64_t>(decoded_(i, d));
+  for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t d = 0; d < dimension_; ++d) key_[d] = static_cast<std::int64_t>(candidates(i, d));
     if (const auto hit = cache_.find(key_); hit != cache_.end()) {
-      batch_row_[i] = -1;
-      fitness_(i) = hit->second;
+      batch_row[i] = -1;
+      fitness(i) = hit->second;
       continue;
     }
     std::ptrdiff_t row = -1;
     for (std::size_t r = 0; r < m && row < 0; ++r)
-      if (batch_.row(static_cast<Eigen::Index>(r)) == decoded_.row(static_cast<Eigen::Index>(i)))
+      if (batch_.row(static_cast<Eigen::Index>(r)) == candidates.row(static_cast<Eigen::Index>(i)))
         row = static_cast<std::ptrdiff_t>(r);
     if (row < 0) {
       if (budget > 0 && evaluations_ + m >= budget) {
-        batch_row_[i] = -2;  // over the budget: not evaluated in this (last) iteration
+        batch_row[i] = -2;  // over the budget: not evaluated in this (last) iteration
         continue;
       }
-      batch_.row(static_cast<Eigen::Index>(m)) = decoded_.row(static_cast<Eigen::Index>(i));
+      batch_.row(static_cast<Eigen::Index>(m)) = candidates.row(static_cast<Eigen::Index>(i));
       row = static_cast<std::ptrdiff_t>(m++);
     }
-    batch_row_[i] = row;
+    batch_row[i] = row;
   }
   if (m > 0) {
     const auto rows = static_cast<Eigen::Index>(m);
@@ -769,21 +786,75 @@ void Swarm::evaluate_batch() {
       cache_.emplace(key_, batch_fitness_(static_cast<Eigen::Index>(r)));
     }
   }
-  std::size_t new_rows_seen = 0;  // first particle of each batch row is an evaluation, the rest hits
-  for (std::size_t i = 0; i < size_; ++i) {
-    const std::ptrdiff_t row = batch_row_[i];
-    evaluated_[i] = row != -2;
+  std::size_t new_rows_seen = 0;  // first row of each batch row is an evaluation, the rest hits
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::ptrdiff_t row = batch_row[i];
+    evaluated[i] = row != -2;
     if (row == -1) {
       ++cache_hits_;
     } else if (row >= 0) {
-      fitness_(i) = batch_fitness_(row);
+      fitness(i) = batch_fitness_(row);
       if (static_cast<std::size_t>(row) == new_rows_seen)
         ++new_rows_seen;  // rows are numbered in order of first appearance
       else
         ++cache_hits_;
     }
   }
-  evaluations_ += m;
+  return m;
+}
+
+bool Swarm::local_search_due() const noexcept {
+  const std::size_t after = options_.local_search_stall;
+  return after > 0 && iteration_ > 1 && (descending_ || (stall_ >= after && !best_polished_));
+}
+
+// Options::local_search_stall: one steepest-descent step from the best over its one-coordinate
+// neighbours. The particles do not move; the improvement reaches them through the personal best
+// of the particle that held the best, so the topology spreads it as any other.
+void Swarm::local_search_step() {
+  std::size_t m = 0;
+  for (std::size_t d = 0; d < dimension_; ++d) {
+    const double lo = problem_.variables[d].lower, hi = problem_.variables[d].upper;
+    for (double value = lo; value <= hi; value += 1.0) {
+      if (value == best_.position(static_cast<Eigen::Index>(d))) continue;
+      neighbours_.row(static_cast<Eigen::Index>(m)) = best_.position.transpose();
+      neighbours_(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(d)) = value;
+      ++m;
+    }
+  }
+  if (use_cache_) {
+    evaluations_ += evaluate_cached(neighbours_, m, neighbour_fitness_, neighbour_evaluated_, neighbour_row_);
+  } else {
+    const std::size_t budget = options_.stopping.max_evaluations;
+    const std::size_t k = budget > 0 ? std::min(m, budget - evaluations_) : m;
+    const auto rows = static_cast<Eigen::Index>(k);
+    problem_.fitness(neighbours_.topRows(rows), neighbour_fitness_.head(rows));
+    for (std::size_t r = 0; r < m; ++r) neighbour_evaluated_[r] = r < k;
+    evaluations_ += k;
+  }
+  std::ptrdiff_t winner = -1;
+  for (std::size_t r = 0; r < m; ++r)
+    if (neighbour_evaluated_[r] && neighbour_fitness_(static_cast<Eigen::Index>(r)) < best_.fitness &&
+        (winner < 0 || neighbour_fitness_(static_cast<Eigen::Index>(r)) < neighbour_fitness_(winner)))
+      winner = static_cast<std::ptrdiff_t>(r);
+  if (winner < 0) {
+    descending_ = false;
+    best_polished_ = true;
+    ++stall_;
+    return;
+  }
+  Eigen::Index owner = 0;  // the first particle with the lowest personal-best fitness
+  for (Eigen::Index i = 1; i < static_cast<Eigen::Index>(size_); ++i)
+    if (personal_best_fitness_(i) < personal_best_fitness_(owner)) owner = i;
+  best_.fitness = neighbour_fitness_(winner);
+  best_.position = neighbours_.row(winner).transpose();
+  best_internal_ = best_.position;  // integer coordinates: the value is the centre of its basin
+  personal_best_.row(owner) = neighbours_.row(winner);
+  personal_best_fitness_(owner) = best_.fitness;
+  if (!learning_stall_.empty()) learning_stall_[static_cast<std::size_t>(owner)] = 0;
+  descending_ = true;
+  best_polished_ = false;
+  stall_ = 0;
 }
 
 void Swarm::update_bests() {
@@ -806,6 +877,7 @@ void Swarm::update_bests() {
     }
   }
   stall_ = improved ? 0 : stall_ + 1;
+  if (improved) best_polished_ = false;
   if (options_.topology == Topology::adaptive_random && !improved) draw_adaptive_links();
 }
 
@@ -879,9 +951,14 @@ const IterationRecord& Swarm::step() {
                                      std::string(to_string(stop_reason_)) + ")");
   ++iteration_;
   last_inertia_ = 0.0;
-  if (iteration_ > 1) move_particles();
-  evaluate_batch();
-  update_bests();
+  const bool local = local_search_due();
+  if (local) {
+    local_search_step();
+  } else {
+    if (iteration_ > 1) move_particles();
+    evaluate_batch();
+    update_bests();
+  }
 
   IterationRecord record;
   record.iteration = iteration_;
@@ -890,9 +967,11 @@ const IterationRecord& Swarm::step() {
   record.best = best_.fitness;
   double sum = 0.0;
   std::size_t count = 0;
-  for (std::size_t i = 0; i < size_; ++i)
-    if (evaluated_[i]) {
-      sum += fitness_(static_cast<Eigen::Index>(i));
+  const Eigen::VectorXd& fitness = local ? neighbour_fitness_ : fitness_;
+  const std::vector<char>& evaluated = local ? neighbour_evaluated_ : evaluated_;
+  for (std::size_t i = 0; i < evaluated.size(); ++i)
+    if (evaluated[i]) {
+      sum += fitness(static_cast<Eigen::Index>(i));
       ++count;
     }
   record.mean = count > 0 ? sum / static_cast<double>(count) : 0.0;

@@ -70,6 +70,10 @@ struct SwarmSettings {
   /// "mutation_centre": "position" or "personal_best" (pso::MutationCentre); in the hash only
   /// when not "position".
   pso::MutationCentre mutation_centre = pso::MutationCentre::position;
+  /// "local_search_stall": iterations without a better best after which the swarm searches the
+  /// best's one-code changes (pso::Options::local_search_stall); 0 = off. In the hash only when
+  /// nonzero.
+  std::size_t local_search_stall = 0;
   bool seed_base = true;               ///< "seed_base": the base table's codes are particle 0
   bool cache = true;                   ///< "cache": evaluate each distinct code vector once
 };

@@ -146,6 +146,20 @@ struct Options {
   /// by default because no setting beat ESCH on both seed sets.
   double mutation_probability = 0.0;
   MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
+  /// Local search on the swarm's best (a memetic step; all-integer problems only), 0 = off (the
+  /// default: every run is bit-identical to one without the option). When the best has not
+  /// improved for this many iterations in a row, the next iteration moves no particle: its batch
+  /// is the best's neighbourhood, every vector differing from it in one coordinate (each other
+  /// value of that coordinate's range, Σ (upper − lower) rows, cached and budgeted like any
+  /// batch). A better neighbour becomes the best and the personal best of the particle that held
+  /// the best (the first with the lowest personal-best fitness), and the descent goes on from it
+  /// in the next iteration; when no neighbour is better, the best is a local optimum and the
+  /// swarm moves again until it finds a new best and that stalls in turn. A local-search
+  /// iteration counts as an iteration (records, limits, the inertia schedule) with inertia 0.
+  /// Not in SPEC §5: added for the integer rule search (issue 6), where rounding makes the
+  /// fitness flat between codes and the swarm rarely tries the single-code changes that finish a
+  /// search (see results/baseline-rules/notes.md).
+  std::size_t local_search_stall = 0;
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.
   bool cache = true;

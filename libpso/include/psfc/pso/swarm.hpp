@@ -76,6 +76,10 @@ class Swarm {
   template <VelocityRule kRule, BoundHandling kBounds>
   void dispatch_move(double w);
   void mutate_integer_coordinates() noexcept;
+  bool local_search_due() const noexcept;
+  void local_search_step();
+  std::size_t evaluate_cached(const Eigen::MatrixXd& candidates, std::size_t count, Eigen::VectorXd& fitness,
+                              std::vector<char>& evaluated, std::vector<std::ptrdiff_t>& batch_row);
   void evaluate_batch();
   void update_bests();
   void draw_adaptive_links();
@@ -112,6 +116,15 @@ class Swarm {
   std::vector<std::int64_t> key_;
   std::map<std::vector<std::int64_t>, double> cache_;
   double space_size_ = 0.0;  // points of an all-integer space (inf when huge)
+
+  // Local search (Options::local_search_stall): the best's one-coordinate neighbours and their
+  // fitness; `descending_`: the last iteration was a local search that improved the best;
+  // `best_polished_`: no neighbour of the current best is better.
+  Eigen::MatrixXd neighbours_;
+  Eigen::VectorXd neighbour_fitness_;
+  std::vector<char> neighbour_evaluated_;
+  std::vector<std::ptrdiff_t> neighbour_row_;
+  bool descending_ = false, best_polished_ = false;
 
   std::size_t link_capacity_ = 0;       // most particles one particle informs
   std::vector<std::size_t> links_;      // j informs links_[j * capacity + k], k < link_count_[j]
