@@ -42,6 +42,10 @@ constexpr pso::VelocityRule kRules[] = {pso::VelocityRule::inertia, pso::Velocit
 constexpr pso::Topology kTopologies[] = {pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
                                          pso::Topology::adaptive_random};
 
+// The experiment's swarm without the local search and the mutation: the paper's PSO, the
+// reference that shows what the two integer steps add (issue 6).
+constexpr const char* kPlainDefault = "default:plain";
+
 std::string variant_name(pso::VelocityRule rule, pso::Topology topology) {
   return "pso:" + std::string(pso::to_string(rule)) + ":" + std::string(pso::to_string(topology));
 }
@@ -174,7 +178,7 @@ class RulesProgress {
 
 const std::vector<std::string>& rules_method_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"default"};
+    std::vector<std::string> n{"default", kPlainDefault};
     for (auto rule : kRules)
       for (auto topology : kTopologies) n.push_back(variant_name(rule, topology));
     for (const auto& [name, algorithm] : tools::nlopt_algorithms()) n.push_back(name);
@@ -300,6 +304,11 @@ int run_rules(const RulesOptions& o) {
           r = tools::run_nlopt(nlopt_it->second, problem, seed);
         } else {
           pso::Options options = eval::swarm_options(stage, e.base_table);  // the experiment's swarm
+          if (method == kPlainDefault) {
+            options.local_search_stall = 0;
+            options.mutation_probability = 0.0;
+            options.mutation_centre = pso::MutationCentre::position;
+          }
           for (auto rule : kRules)
             for (auto topology : kTopologies)
               if (method == variant_name(rule, topology)) {
