@@ -78,7 +78,40 @@ def main():
         for line in targets(run):
             print("- " + line)
         print()
+    pooled(runs)
     print(notes)
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def pooled(runs):
+    """Per experiment run on more than one seed range: every shared method over all its seeds."""
+    groups = {}
+    for run in runs:
+        groups.setdefault(run["experiment"], []).append(run)
+    for experiment, group in groups.items():
+        if len(group) < 2:
+            continue
+        names = [m["method"] for m in group[0]["methods"]
+                 if all(any(x["method"] == m["method"] for x in r["methods"]) for r in group[1:])]
+        seeds = sorted(s for r in group for s in r["seeds"])
+        best_seen = min(x["best"] for r in group for m in r["methods"] for x in m["runs"])
+        print("## {} pooled over seeds {}..{} ({} runs per method)\n".format(experiment, seeds[0], seeds[-1],
+                                                                           len(seeds)))
+        print("Every method that ran on all of its seed ranges; \"at the best\": runs ending at the lowest "
+              "value any run found, {:.6f}.\n".format(best_seen))
+        print("| method | median | mean | best | at the best |")
+        print("|---|---:|---:|---:|---:|")
+        for name in names:
+            values = [x["best"] for r in group for m in r["methods"] if m["method"] == name for x in m["runs"]]
+            print("| {} | {:.6f} | {:.6f} | {:.6f} | {} of {} |".format(
+                name, median(values), sum(values) / len(values), min(values),
+                sum(1 for v in values if v <= best_seen), len(values)))
+        print()
 
 
 if __name__ == "__main__":

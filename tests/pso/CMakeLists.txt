@@ -9,7 +9,8 @@ add_executable(test-pso
   test_state.cpp
   test_stopping.cpp
   test_record.cpp
-  test_mutation.cpp)
+  test_mutation.cpp
+  test_local_search.cpp)
 target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
 catch_discover_tests(test-pso TEST_PREFIX "pso/")
 

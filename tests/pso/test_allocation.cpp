@@ -106,6 +106,32 @@ TEST_CASE("stepping an integer swarm with mutation allocates nothing, for every 
   CHECK(swarm.best().fitness <= 2.0);  // it did work (20 codes, 13 or so wrong at random)
 }
 
+TEST_CASE("stepping an integer swarm with local search allocates nothing") {
+  const auto rule = GENERATE(pso::VelocityRule::inertia, pso::VelocityRule::comprehensive_learning);
+  pso::Options options;
+  options.velocity = rule;
+  options.topology = pso::Topology::ring;
+  options.inertia = pso::InertiaSchedule::sigmoid;
+  options.local_search_stall = 1;
+  options.mutation_probability = 0.05;
+  options.mutation_centre = pso::MutationCentre::personal_best;
+  options.cache = false;  // the cache's map grows by design; the steps themselves must not
+  options.stopping.max_iterations = 200;
+  std::size_t local_iterations = 0;
+  const auto distance = [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) f(i) = (x.row(i).array() - 1.0).abs().sum();
+  };
+  pso::Swarm swarm(pso::Problem::integer(20, -1, 1, distance), options);
+  swarm.step();
+  const long before = allocations.load();
+  while (!swarm.done()) local_iterations += swarm.step().inertia == 0.0 ? 1 : 0;
+  const long during = allocations.load() - before;
+  INFO(pso::to_string(rule));
+  CHECK(during == 0);
+  CHECK(local_iterations > 0);  // the local search did run
+  CHECK(swarm.best().fitness == 0.0);
+}
+
 TEST_CASE("the counter sees allocations (the test can fail)") {
   const long before = allocations.load();
   Eigen::VectorXd v(1000);

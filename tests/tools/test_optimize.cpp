@@ -340,3 +340,25 @@ TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm option
   CHECK(on_options.mutation_probability == 0.05);
   CHECK(on_options.mutation_centre == psfc::pso::MutationCentre::personal_best);
 }
+
+TEST_CASE("swarm.local_search_stall reaches the swarm options; 0 keeps the hash") {
+  const fs::path dir = fresh_dir("optimize-local-search");
+  fs::copy_file(kFields / "field04.json", dir / "f.json");
+  const auto experiment = [](const std::string& swarm) {
+    return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + swarm +
+           R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
+  };
+  write_text(dir / "plain.json", experiment(""));
+  write_text(dir / "off.json", experiment(R"(, "local_search_stall": 0)"));
+  write_text(dir / "on.json", experiment(R"(, "local_search_stall": 3)"));
+  const auto plain = psfc::eval::load_experiment(dir / "plain.json");
+  const auto off = psfc::eval::load_experiment(dir / "off.json");
+  const auto on = psfc::eval::load_experiment(dir / "on.json");
+  CHECK(off.hash == plain.hash);
+  CHECK(on.hash != plain.hash);
+  CHECK(psfc::eval::swarm_options(plain.stages.at(0), plain.base_table).local_search_stall == 0);
+  CHECK(psfc::eval::swarm_options(on.stages.at(0), on.base_table).local_search_stall == 3);
+  write_text(dir / "bad.json", experiment(R"(, "local_search_stall": -1)"));
+  CHECK_THROWS_WITH(psfc::eval::load_experiment(dir / "bad.json"), Catch::Contains("/swarm/local_search_stall"));
+}

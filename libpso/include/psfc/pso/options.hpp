@@ -139,11 +139,10 @@ struct Options {
   /// come from the swarm's generator in particle and dimension order, after the move. Not in
   /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
   /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
-  /// Measured (`psfc-baseline rules`, budget 2,950, results/baseline-rules/notes.md "Mutation"):
-  /// on bbc7 seeds 1..10 every setting tried lowers the robot swarm's median (8.628 without;
-  /// best 8.073 with p = 0.05 and MutationCentre::personal_best) but none reaches GN_ESCH's
-  /// 7.875, and on the held-out seeds 11..20 that setting gives 8.660 against 8.661 without. Off
-  /// by default because no setting beat ESCH on both seed sets.
+  /// Off by default here (libpso is generic); the shipped robot experiments turn it on (0.05,
+  /// personal_best) together with local_search_stall = 3: see there for what the pair measured.
+  /// Alone, on bbc7 (`psfc-baseline rules`, budget 2,950), p = 0.05 with personal_best lowers the
+  /// median from 8.628 to 8.073 on seeds 1..10 but not on seeds 11..20 (8.660 against 8.661).
   double mutation_probability = 0.0;
   MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
   /// Local search on the swarm's best (a memetic step; all-integer problems only), 0 = off (the
@@ -158,7 +157,13 @@ struct Options {
   /// iteration counts as an iteration (records, limits, the inertia schedule) with inertia 0.
   /// Not in SPEC §5: added for the integer rule search (issue 6), where rounding makes the
   /// fitness flat between codes and the swarm rarely tries the single-code changes that finish a
-  /// search (see results/baseline-rules/notes.md).
+  /// search. Measured with mutation 0.05 (personal_best) on the robot objective
+  /// (`psfc-baseline rules`, budget 2,950 distinct evaluations; results/baseline-rules.md): the
+  /// bbc7 median falls from 8.628 to 7.882 on seeds 1..10 and from 8.661 to 8.197 on seeds
+  /// 11..20, bbc3 reaches its best known value in 8 of 10 seeds, and bbc1, bbc2 and bbc4 keep
+  /// their exhaustive optimum in 10 of 10. Stalls of 1, 2, 5 and 10 iterations, mutation 0.03 to
+  /// 0.15 and a second ring of two-code changes (760 vectors on bbc7: too much of the budget)
+  /// were worse on bbc7.
   std::size_t local_search_stall = 0;
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.

@@ -63,7 +63,8 @@ class Swarm {
   /// states (`random`, `coefficient_random`), counters, the stall counter, the cache, the record
   /// history and the inertia horizon K; for comprehensive_learning also the exemplars
   /// (`exemplars[i][d]`: the particle whose personal best dimension d of i learns from) and each
-  /// particle's learning stall counter. Non-finite numbers are written as the strings "inf",
+  /// particle's learning stall counter; with local search its two flags (`local_search`:
+  /// `descending`, `best_polished`). Non-finite numbers are written as the strings "inf",
   /// "-inf", "nan".
   nlohmann::json state_json() const;
 
