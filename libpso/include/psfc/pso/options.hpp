@@ -163,7 +163,7 @@ struct Options {
   /// 11..20, bbc3 reaches its best known value in 8 of 10 seeds, and bbc1, bbc2 and bbc4 keep
   /// their exhaustive optimum in 10 of 10. Stalls of 1, 2, 5 and 10 iterations, mutation 0.03 to
   /// 0.15 and a second ring of two-code changes (760 vectors on bbc7: too much of the budget)
-  /// were worse on bbc7.
+  /// were no better on bbc7 over seeds 1..20.
   std::size_t local_search_stall = 0;
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.
