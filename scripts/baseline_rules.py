@@ -27,8 +27,9 @@ def targets(run):
     others = [m for m in NLOPT + ["random"] if m in methods]
     if others:
         beaten = [m for m in others if d["median"] < methods[m]["median"]]
-        out.append("default median {:.6f} below the median of {} of {} NLopt / random methods ({}){}".format(
-            d["median"], len(beaten), len(others), ", ".join(
+        tied = [m for m in others if d["median"] == methods[m]["median"]]
+        out.append("default median {:.6f} below the median of {} of {} NLopt / random methods{} ({}){}".format(
+            d["median"], len(beaten), len(others), ", equal to {}".format(", ".join(tied)) if tied else "", ", ".join(
                 "{} {:.6f}".format(m, methods[m]["median"]) for m in others),
             "" if "optimum" in run else ": target all **{}**".format("met" if len(beaten) == len(others) else "missed")))
     best_variant = min((m for m in run["methods"] if m["method"].startswith("pso:")), key=lambda m: m["median"],
@@ -50,7 +51,8 @@ def main():
     for run in runs:
         p = run["provenance"]
         seeds = run["seeds"]
-        print("## bbc{} ({}, {} codes)\n".format(run["bbc"], run["experiment"], run["dimension"]))
+        print("## bbc{} ({}, {} codes, seeds {}..{})\n".format(run["bbc"], run["experiment"], run["dimension"],
+                                                             seeds[0], seeds[-1]))
         print("`{}`  \ncommit `{}`, {}, {} threads, {} cores, load {} at start; {:.0f} s, objective scored {} "
               "times.\n".format(p["command"], p["git_commit"][:12], p["date"], p["threads"] or "all",
                                 p["machine"]["cores"],
