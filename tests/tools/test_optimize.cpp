@@ -315,17 +315,21 @@ TEST_CASE("the experiment hash covers the fields' contents and the seed but not 
   CHECK(psfc::eval::load_experiment(dir / "a.json").hash != a);
 }
 
+namespace {
+// A one-field bbc3 experiment whose swarm block is {"size": 8<extra>} (extra: ", key: value...").
+std::string experiment_with_swarm(const std::string& extra) {
+  return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + extra +
+         R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
+}
+}  // namespace
+
 TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm options; off keeps the hash") {
   const fs::path dir = fresh_dir("optimize-mutation");
   fs::copy_file(kFields / "field04.json", dir / "f.json");
-  const auto experiment = [](const std::string& swarm) {
-    return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
-      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + swarm +
-           R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
-  };
-  write_text(dir / "plain.json", experiment(""));
-  write_text(dir / "off.json", experiment(R"(, "mutation_probability": 0, "mutation_centre": "position")"));
-  write_text(dir / "on.json", experiment(R"(, "mutation_probability": 0.05, "mutation_centre": "personal_best")"));
+  write_text(dir / "plain.json", experiment_with_swarm(""));
+  write_text(dir / "off.json", experiment_with_swarm(R"(, "mutation_probability": 0, "mutation_centre": "position")"));
+  write_text(dir / "on.json", experiment_with_swarm(R"(, "mutation_probability": 0.05, "mutation_centre": "personal_best")"));
   const auto plain = psfc::eval::load_experiment(dir / "plain.json");
   const auto off = psfc::eval::load_experiment(dir / "off.json");
   const auto on = psfc::eval::load_experiment(dir / "on.json");
@@ -344,14 +348,9 @@ TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm option
 TEST_CASE("swarm.local_search_stall reaches the swarm options; 0 keeps the hash") {
   const fs::path dir = fresh_dir("optimize-local-search");
   fs::copy_file(kFields / "field04.json", dir / "f.json");
-  const auto experiment = [](const std::string& swarm) {
-    return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
-      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + swarm +
-           R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
-  };
-  write_text(dir / "plain.json", experiment(""));
-  write_text(dir / "off.json", experiment(R"(, "local_search_stall": 0)"));
-  write_text(dir / "on.json", experiment(R"(, "local_search_stall": 3)"));
+  write_text(dir / "plain.json", experiment_with_swarm(""));
+  write_text(dir / "off.json", experiment_with_swarm(R"(, "local_search_stall": 0)"));
+  write_text(dir / "on.json", experiment_with_swarm(R"(, "local_search_stall": 3)"));
   const auto plain = psfc::eval::load_experiment(dir / "plain.json");
   const auto off = psfc::eval::load_experiment(dir / "off.json");
   const auto on = psfc::eval::load_experiment(dir / "on.json");
@@ -359,6 +358,6 @@ TEST_CASE("swarm.local_search_stall reaches the swarm options; 0 keeps the hash"
   CHECK(on.hash != plain.hash);
   CHECK(psfc::eval::swarm_options(plain.stages.at(0), plain.base_table).local_search_stall == 0);
   CHECK(psfc::eval::swarm_options(on.stages.at(0), on.base_table).local_search_stall == 3);
-  write_text(dir / "bad.json", experiment(R"(, "local_search_stall": -1)"));
+  write_text(dir / "bad.json", experiment_with_swarm(R"(, "local_search_stall": -1)"));
   CHECK_THROWS_WITH(psfc::eval::load_experiment(dir / "bad.json"), Catch::Contains("/swarm/local_search_stall"));
 }
