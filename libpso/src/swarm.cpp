@@ -558,8 +558,8 @@ inline __attribute__((always_inline)) void Swarm::move_with(double w) {
     // Each coordinate is drawn, updated, clamped and moved in one pass, in registers: staging
     // the draws in arrays and re-reading them as vectors stalls on store forwarding.
     // True when coordinate d left the box under BoundHandling::random: the caller redraws it.
-    const auto place = [x, v, lower, upper, limit, bounds](std::size_t d, double vd) {
-      return place_coordinate(x[d], v[d], vd, lower[d], upper[d], limit[d], bounds);
+    const auto place = [x, v, lower, upper, limit](std::size_t d, double vd) {
+      return place_coordinate(x[d], v[d], vd, lower[d], upper[d], limit[d], kBounds);
     };
     const auto redraw = [x, v, lower, upper](Random& generator, std::size_t d) {
       x[d] = generator.uniform(lower[d], upper[d]);
