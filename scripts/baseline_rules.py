@@ -3,6 +3,7 @@
 
 Usage: baseline_rules.py NOTES.md RUN.json... (NOTES.md, hand-written, is appended as it is)."""
 import json
+import statistics
 import sys
 
 NLOPT = ["GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_DIRECT_L"]
@@ -84,12 +85,6 @@ def main():
     print(notes)
 
 
-def median(values):
-    v = sorted(values)
-    n = len(v)
-    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
-
-
 def pooled(runs):
     """Per experiment run on more than one seed range: every shared method over all its seeds."""
     groups = {}
@@ -111,7 +106,7 @@ def pooled(runs):
         for name in names:
             values = [x["best"] for r in group for m in r["methods"] if m["method"] == name for x in m["runs"]]
             print("| {} | {:.6f} | {:.6f} | {:.6f} | {} of {} |".format(
-                name, median(values), sum(values) / len(values), min(values),
+                name, statistics.median(values), sum(values) / len(values), min(values),
                 sum(1 for v in values if v <= best_seen), len(values)))
         print()
 

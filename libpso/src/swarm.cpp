@@ -731,22 +731,25 @@ void Swarm::evaluate_batch() {
     double* column = decoded_.col(static_cast<Eigen::Index>(d)).data();
     for (std::size_t i = 0; i < size_; ++i) column[i] = decode_integer(column[i], lo, hi);
   }
+  evaluations_ += evaluate_rows(decoded_, size_, fitness_, evaluated_, batch_row_);
+}
+
+// The first `count` rows of `candidates` through the batch function, within the evaluation
+// budget (rows past it are not evaluated: evaluated[i] = 0); cached or not. Returns the
+// distinct evaluations made.
+std::size_t Swarm::evaluate_rows(const Eigen::MatrixXd& candidates, std::size_t count, Eigen::VectorXd& fitness,
+                                 std::vector<char>& evaluated, std::vector<std::ptrdiff_t>& batch_row) {
+  if (use_cache_) return evaluate_cached(candidates, count, fitness, evaluated, batch_row);
   const std::size_t budget = options_.stopping.max_evaluations;
-
-  if (!use_cache_) {
-    const std::size_t m = budget > 0 ? std::min(size_, budget - evaluations_) : size_;
-    const auto rows = static_cast<Eigen::Index>(m);
-    if (m == size_) {
-      problem_.fitness(decoded_, fitness_);
-    } else {
-      problem_.fitness(decoded_.topRows(rows), fitness_.head(rows));
-    }
-    for (std::size_t i = 0; i < size_; ++i) evaluated_[i] = i < m;
-    evaluations_ += m;
-    return;
+  const std::size_t m = budget > 0 ? std::min(count, budget - evaluations_) : count;
+  const auto rows = static_cast<Eigen::Index>(m);
+  if (rows == candidates.rows()) {
+    problem_.fitness(candidates, fitness);
+  } else {
+    problem_.fitness(candidates.topRows(rows), fitness.head(rows));
   }
-
-  evaluations_ += evaluate_cached(decoded_, size_, fitness_, evaluated_, batch_row_);
+  for (std::size_t i = 0; i < count; ++i) evaluated[i] = i < m;
+  return m;
 }
 
 // Cached all-integer rows: only distinct, never seen vectors reach the batch function, in the
@@ -822,16 +825,7 @@ void Swarm::local_search_step() {
       ++m;
     }
   }
-  if (use_cache_) {
-    evaluations_ += evaluate_cached(neighbours_, m, neighbour_fitness_, neighbour_evaluated_, neighbour_row_);
-  } else {
-    const std::size_t budget = options_.stopping.max_evaluations;
-    const std::size_t k = budget > 0 ? std::min(m, budget - evaluations_) : m;
-    const auto rows = static_cast<Eigen::Index>(k);
-    problem_.fitness(neighbours_.topRows(rows), neighbour_fitness_.head(rows));
-    for (std::size_t r = 0; r < m; ++r) neighbour_evaluated_[r] = r < k;
-    evaluations_ += k;
-  }
+  evaluations_ += evaluate_rows(neighbours_, m, neighbour_fitness_, neighbour_evaluated_, neighbour_row_);
   std::ptrdiff_t winner = -1;
   for (std::size_t r = 0; r < m; ++r)
     if (neighbour_evaluated_[r] && neighbour_fitness_(static_cast<Eigen::Index>(r)) < best_.fitness &&

@@ -79,6 +79,8 @@ class Swarm {
   void mutate_integer_coordinates() noexcept;
   bool local_search_due() const noexcept;
   void local_search_step();
+  std::size_t evaluate_rows(const Eigen::MatrixXd& candidates, std::size_t count, Eigen::VectorXd& fitness,
+                            std::vector<char>& evaluated, std::vector<std::ptrdiff_t>& batch_row);
   std::size_t evaluate_cached(const Eigen::MatrixXd& candidates, std::size_t count, Eigen::VectorXd& fitness,
                               std::vector<char>& evaluated, std::vector<std::ptrdiff_t>& batch_row);
   void evaluate_batch();
