@@ -1,6 +1,7 @@
 #include "psfc/eval/field.hpp"
 
 #include <cmath>
+#include <new>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -55,10 +56,31 @@ Field field_from_json(const nlohmann::json& json, const std::string& file, const
   field.description = root.string_or("description", "");
   if (root.has("size")) {
     const auto size = root.numbers<2>("size", cdb::kPositive);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (size[i] > kMaxFieldSideM) {
+        throw InputError(file, json_pointer_append(root.pointer("size"), i),
+                         "a field side of at most " + fmt(kMaxFieldSideM) + " m (the simulator's limit), got " + fmt(size[i]));
+      }
+    }
     field.width_m = size[0];
     field.height_m = size[1];
   }
   const double w = field.width_m, h = field.height_m;
+  // Counted before anything is built: a field beyond the segment limit is refused at once.
+  {
+    const std::size_t walls = root.has("walls") ? root.array("walls").size() : 0;
+    std::size_t edges = 0;
+    if (root.has("obstacles")) {
+      for (const nlohmann::json& p : root.array("obstacles")) edges += p.is_array() ? p.size() : 0;
+    }
+    const std::size_t count = static_cast<std::size_t>(kOuterWallCount) + walls + edges;
+    if (count > kMaxFieldSegments) {
+      root.fail(static_cast<std::size_t>(kOuterWallCount) + walls > kMaxFieldSegments ? "walls" : "obstacles",
+                "at most " + std::to_string(kMaxFieldSegments) + " segments in all (the simulator's limit), got " +
+                    std::to_string(count) + ": 4 outer walls + " + std::to_string(walls) + " walls + " +
+                    std::to_string(edges) + " obstacle edges");
+    }
+  }
 
   if (root.has("walls")) {
     const auto walls = root.number_tuples<4>("walls");
@@ -193,7 +215,15 @@ nlohmann::json to_json(const Field& field) {
 
 World make_world(Field field) {
   World world;
-  world.geometry = make_field_geometry(field.width_m, field.height_m, field.walls, field.obstacles);
+  try {
+    world.geometry = std::make_shared<const FieldGeometry>(
+        make_field_geometry(field.width_m, field.height_m, field.walls, field.obstacles));
+  } catch (const std::bad_alloc&) {
+    // The geometry's size follows the field's: name the field rather than end in bad_alloc.
+    throw InputError(field.file.empty() ? field.name : field.file, "",
+                     "out of memory building the field's geometry (" + fmt(field.width_m) + " x " + fmt(field.height_m) +
+                         " m); the simulator's limits are in field.hpp");
+  }
   world.field = std::move(field);
   return world;
 }

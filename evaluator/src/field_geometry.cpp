@@ -13,6 +13,16 @@ FieldGeometry make_field_geometry(double width_m, double height_m, std::span<con
     throw std::invalid_argument("make_field_geometry: the field size must be positive and finite, got " +
                                 std::to_string(width_m) + " x " + std::to_string(height_m));
   }
+  if (width_m > kMaxFieldSideM || height_m > kMaxFieldSideM) {
+    throw std::invalid_argument("make_field_geometry: each side at most " + std::to_string(kMaxFieldSideM) +
+                                " m, got " + std::to_string(width_m) + " x " + std::to_string(height_m));
+  }
+  std::size_t count = static_cast<std::size_t>(kOuterWallCount) + walls.size();
+  for (const auto& polygon : obstacles) count += polygon.size();
+  if (count > kMaxFieldSegments) {
+    throw std::invalid_argument("make_field_geometry: at most " + std::to_string(kMaxFieldSegments) +
+                                " segments (outer walls, walls, obstacle edges), got " + std::to_string(count));
+  }
   FieldGeometry field;
   field.width_m = width_m;
   field.height_m = height_m;

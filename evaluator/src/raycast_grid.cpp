@@ -123,7 +123,8 @@ int RaycastGrid::row_of(double y_m) const noexcept {
   return r < 0.0 ? 0 : (r >= rows_ ? rows_ - 1 : static_cast<int>(r));
 }
 
-RayHit RaycastGrid::cast(Vec2 origin, Vec2 dir, double max_range_m) const noexcept {
+RayHit RaycastGrid::cast(Vec2 origin, Vec2 dir, double max_range_m, double from_t_m,
+                         double known_best_m) const noexcept {
   RayHit best;
   if (columns_ == 0 || !(max_range_m >= 0.0)) return best;
   const double ox = origin.x_m, oy = origin.y_m, dx = dir.x_m, dy = dir.y_m;
@@ -131,11 +132,14 @@ RayHit RaycastGrid::cast(Vec2 origin, Vec2 dir, double max_range_m) const noexce
   const double gy_hi = y0_m_ + rows_ * cell_size_m_;
   const double inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;  // ±inf for an axis-parallel ray
 
-  // Start cell. The usual case, an origin inside the grid, needs no clipping; otherwise clip
-  // the ray to the grid's box (slabs), since outside it there are no segments.
+  // Start cell. The usual case, an origin inside the grid and the whole ray wanted, needs no
+  // clipping; otherwise clip the ray to the grid's box (slabs), since outside it there are no
+  // segments, and to from_t_m. Starting mid-ray is exact: a segment hit at t ≥ from_t_m is hit
+  // in a cell the traversal visits, and rounding of the start point (~1e-15 m) stays far
+  // inside the cells' insertion margin.
   double sx = (ox - x0_m_) * inv_cell_size_, sy = (oy - y0_m_) * inv_cell_size_;
-  if (!(ox >= x0_m_ && ox <= gx_hi && oy >= y0_m_ && oy <= gy_hi)) {
-    double t_enter = 0.0, t_leave = max_range_m;
+  if (!(ox >= x0_m_ && ox <= gx_hi && oy >= y0_m_ && oy <= gy_hi) || from_t_m > 0.0) {
+    double t_enter = from_t_m > 0.0 ? from_t_m : 0.0, t_leave = max_range_m;
     auto slab = [&](double o, double d, double inv, double lo, double hi) {
       if (d == 0.0) {
         if (o < lo || o > hi) t_enter = kNoHit;
@@ -191,8 +195,10 @@ RayHit RaycastGrid::cast(Vec2 origin, Vec2 dir, double max_range_m) const noexce
     }
     const double t_exit = std::min(t_next_x, t_next_y);
     // Conservative early exit: every segment not yet tested is hit, if at all, at t ≥ t_exit
-    // minus rounding, so a best hit below t_exit − margin cannot be beaten or tied.
-    if (best.t_m < t_exit - margin_m_ || t_exit > t_stop) return best;
+    // minus rounding, so a best hit (ours or the caller's) below t_exit − margin cannot be
+    // beaten or tied.
+    const double settled = best.t_m < known_best_m ? best.t_m : known_best_m;
+    if (settled < t_exit - margin_m_ || t_exit > t_stop) return best;
     if (t_next_x < t_next_y) {
       cx += step_x;
       if (static_cast<unsigned>(cx) >= static_cast<unsigned>(columns_)) return best;

@@ -31,7 +31,7 @@ int steps_for(double time_limit_s, double dt_s) noexcept {
 RolloutOutcome rollout(const World& world, const cdb::Controller& controller, const RolloutOptions& options,
                        Recording* recording) {
   const Field& field = world.field;
-  const FieldGeometry& geometry = world.geometry;
+  const FieldGeometry& geometry = *world.geometry;
   const RobotParams& robot = options.robot;
   const SonarRing ring(robot, controller_mask());
   // SPEC §6: "both walls seen" = d_left and d_right below the NEAR breakpoint b of d_left.

@@ -10,5 +10,5 @@ install(TARGETS psfc-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # psfc-sweep-plot: the plot of scripts/sweep (how each weight moves the four terms).
 add_executable(psfc-sweep-plot ${CMAKE_CURRENT_LIST_DIR}/psfc_eval_sweep_plot.cpp)
-target_link_libraries(psfc-sweep-plot PRIVATE CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(psfc-sweep-plot PRIVATE psfc::cdb CLI11::CLI11 PkgConfig::CAIRO)
 install(TARGETS psfc-sweep-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

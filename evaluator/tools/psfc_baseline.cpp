@@ -8,10 +8,19 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "exit_status.hpp"
 #include "psfc/cdb/json_input.hpp"
 
 #include "psfc_baseline_functions.hpp"
 #include "psfc_baseline_rules.hpp"
+
+namespace {
+constexpr const char* kUsage =
+    "usage: psfc-baseline functions [--budget N] [--swarm N] [--seeds N] [--json] "
+    "[--functions NAME...] [--dims N...] [--methods NAME...] | psfc-baseline rules EXPERIMENT.json "
+    "[--exhaustive] [--optimum FILE] [--budget N] [--seeds N] [--methods NAME...] [--threads N] [--json] "
+    "(see --help)";
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"psfc-baseline: libpso against reference optimisers"};
@@ -21,25 +30,10 @@ int main(int argc, char** argv) {
   psfc::baseline::RulesOptions rules;
   CLI::App* rules_command = psfc::baseline::add_rules_command(app, rules);
   for (int i = 0; i < argc; ++i) rules.command_line += (i ? " " : "") + std::string(i ? argv[i] : "psfc-baseline");
-  if (const auto status = psfc::tools::parse_command_line(
-          app, argc, argv, "psfc-baseline",
-          "usage: psfc-baseline functions [--budget N] [--swarm N] [--seeds N] [--json] "
-          "[--functions NAME...] [--dims N...] [--methods NAME...] | psfc-baseline rules EXPERIMENT.json "
-          "[--exhaustive] [--optimum FILE] [--budget N] [--seeds N] [--methods NAME...] [--threads N] [--json] "
-          "(see --help)"))
-    return *status;
-  try {
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-baseline", kUsage)) return *status;
+  return psfc::tools::run_tool("psfc-baseline", kUsage, rules.experiment, [&] {
     if (functions_command->parsed()) return psfc::baseline::run_functions(functions);
     if (rules_command->parsed()) return psfc::baseline::run_rules(rules);
-  } catch (const psfc::cdb::InputError& e) {
-    std::cerr << "psfc-baseline: " << e.what() << "\n";
-    return 2;
-  } catch (const psfc::baseline::RulesMisuse& e) {
-    std::cerr << "psfc-baseline: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "psfc-baseline: " << e.what() << "\n";
-    return 1;
-  }
-  return 2;
+    throw CLI::ValidationError("give a command: functions or rules");
+  });
 }

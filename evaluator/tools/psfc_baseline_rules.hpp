@@ -35,8 +35,8 @@ struct RulesOptions {
 
 /// Misuse that only shows once the experiment is read (a staged file, --exhaustive too big):
 /// the tool prints it as one line and exits with status 2.
-struct RulesMisuse : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RulesMisuse : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
 };
 
 /// "default", "pso:<velocity>:<topology>" for each libpso rule and topology, the NLopt

@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "exit_status.hpp"
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/json_input.hpp"
@@ -35,6 +36,8 @@
 
 using namespace psfc;
 using Clock = std::chrono::steady_clock;
+
+constexpr const char* kUsage = "usage: psfc-bench [--fields DIR] [--json] [--seconds S] [--batch-rows N] [--repeats N] (see --help)";
 
 namespace {
 
@@ -122,11 +125,11 @@ GeneratedField generated_field(int segments, int pairs, std::uint64_t seed) {
     const eval::Segment s{{x, y}, {std::clamp(x + len * std::cos(a), 0.0, 10.0), std::clamp(y + len * std::sin(a), 0.0, 10.0)}};
     base.walls.push_back(s);
   }
-  const eval::FieldGeometry geometry = eval::make_field_geometry(10.0, 10.0, base.walls);
+  const auto geometry = std::make_shared<const eval::FieldGeometry>(eval::make_field_geometry(10.0, 10.0, base.walls));
   auto free_point = [&]() {
     for (;;) {
       const eval::Vec2 p{uniform(0.5, 9.5), uniform(0.5, 9.5)};
-      if (!eval::disc_overlaps_any(geometry.grid, p, 0.45)) return p;
+      if (!eval::disc_overlaps_any(geometry->grid, p, 0.45)) return p;
     }
   };
   GeneratedField out;
@@ -140,6 +143,35 @@ GeneratedField generated_field(int segments, int pairs, std::uint64_t seed) {
     world->geometry = geometry;
     out.worlds.push_back(std::move(world));
   }
+  return out;
+}
+
+// A field the benchmark builds to measure the geometry's cost beyond the 10 × 10 m office.
+struct LargeField {
+  std::string name;
+  double width_m, height_m;
+  std::vector<eval::Segment> walls;
+};
+
+std::vector<LargeField> large_fields() {
+  std::vector<LargeField> out;
+  std::uint64_t counter = 77;
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * eval::unit_uniform(eval::splitmix64(counter++)); };
+  LargeField building{"100x100 m, 400 segments", 100.0, 100.0, {}};
+  while (building.walls.size() + eval::kOuterWallCount < 400) {
+    const double x = uniform(1.0, 99.0), y = uniform(1.0, 99.0), a = uniform(0.0, 6.283185307179586), len = uniform(0.5, 3.0);
+    building.walls.push_back({{x, y}, {std::clamp(x + len * std::cos(a), 0.0, 100.0), std::clamp(y + len * std::sin(a), 0.0, 100.0)}});
+  }
+  out.push_back(std::move(building));
+  out.push_back({"1x1 km, outer walls only", eval::kMaxFieldSideM, eval::kMaxFieldSideM, {}});
+  // The segment limit's worth of 0.1 mm walls packed into a 3 cm square: the densest field the
+  // loader accepts.
+  LargeField dense{"10x10 m, " + std::to_string(eval::kMaxFieldSegments) + " tiny walls in 3 cm", 10.0, 10.0, {}};
+  for (std::size_t i = 0; dense.walls.size() + eval::kOuterWallCount < eval::kMaxFieldSegments; ++i) {
+    const double x = 7.0 + 0.0001 * static_cast<double>(i % 300), y = 7.0 + 0.0001 * static_cast<double>(i / 300);
+    dense.walls.push_back({{x, y}, {x + 0.0001, y + 0.00005}});
+  }
+  out.push_back(std::move(dense));
   return out;
 }
 
@@ -157,11 +189,10 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "minimum time per single-thread measurement [s]")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--batch-rows", batch_rows, "particles per batch in the speed-up measurement")->capture_default_str()->check(psfc::tools::whole_number_at_least(1));
   app.add_option("--repeats", repeats, "batch evaluations per thread count (the best counts)")->capture_default_str()->check(psfc::tools::whole_number_at_least(1));
-  if (const auto status = psfc::tools::parse_command_line(
-          app, argc, argv, "psfc-bench", "usage: psfc-bench [--fields DIR] [--json] [--seconds S] [--batch-rows N] [--repeats N] (see --help)"))
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-bench", kUsage))
     return *status;
 
-  try {
+  return psfc::tools::run_tool("psfc-bench", kUsage, fields_dir, [&] {
     std::vector<std::shared_ptr<const eval::World>> worlds;
     for (int i = 1; i <= 15; ++i) {
       const std::string name = (i < 10 ? "field0" : "field") + std::to_string(i) + ".json";
@@ -226,6 +257,36 @@ int main(int argc, char** argv) {
       scaling_rows.emplace_back(sizes[i], ns);
     }
 
+    // 4. Memory: what each field's geometry (segments, grid, sector table) holds.
+    auto memory_summary = [](const std::vector<std::shared_ptr<const eval::World>>& ws) {
+      std::size_t max_bytes = 0, sum = 0;
+      for (const auto& w : ws) {
+        max_bytes = std::max(max_bytes, w->geometry->memory_bytes());
+        sum += w->geometry->memory_bytes();
+      }
+      return std::pair<double, std::size_t>{static_cast<double>(sum) / static_cast<double>(ws.size()), max_bytes};
+    };
+    const auto [shipped_mean_bytes, shipped_max_bytes] = memory_summary(worlds);
+    nlohmann::json generated_memory = nlohmann::json::array();
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      const eval::FieldGeometry& g = *generated[i].worlds.front()->geometry;
+      generated_memory.push_back({{"segments", sizes[i]}, {"bytes", g.memory_bytes()}, {"table_cell_m", g.sonar_table.cell_size_m()}});
+    }
+
+    // 5. Fields beyond the office: build time and memory.
+    nlohmann::json large = nlohmann::json::array();
+    for (const LargeField& f : large_fields()) {
+      const Clock::time_point t0 = Clock::now();
+      const eval::FieldGeometry g = eval::make_field_geometry(f.width_m, f.height_m, f.walls);
+      const double build_s = seconds_since(t0);
+      large.push_back({{"field", f.name},
+                       {"segments", g.segments.size()},
+                       {"build_seconds", build_s},
+                       {"bytes", g.memory_bytes()},
+                       {"table_cell_m", g.sonar_table.cell_size_m()},
+                       {"table_cells_tabulated", g.sonar_table.tabulated_cells()}});
+    }
+
     if (json) {
       const nlohmann::json out = {{"steps_per_s_per_core", steps_per_s},
                                   {"steps_per_s_per_core_best_pass", 1e9 / one.best_pass_ns},
@@ -243,7 +304,11 @@ int main(int argc, char** argv) {
                                   {"speedup_cpu_time_estimate", speedup_cpu},
                                   {"batch_cpu_seconds_1_thread", b1.cpu_s},
                                   {"batch_cpu_seconds_all_threads", bn.cpu_s},
-                                  {"segment_scaling", scaling}};
+                                  {"segment_scaling", scaling},
+                                  {"memory_shipped_fields_mean_bytes", shipped_mean_bytes},
+                                  {"memory_shipped_fields_max_bytes", shipped_max_bytes},
+                                  {"memory_generated_fields", generated_memory},
+                                  {"large_fields", large}};
       std::printf("%s\n", out.dump(2).c_str());
     } else {
       std::printf("fields: %s (15, SFCR)\n", fields_dir.c_str());
@@ -259,13 +324,19 @@ int main(int argc, char** argv) {
       std::printf("segment scaling (generated 10x10 m fields, ns per simulated step, fastest pass):\n");
       for (const auto& [segments, ns] : scaling_rows) std::printf("  %4d segments: %7.1f ns\n", segments, ns);
       std::printf("  growth 50 -> 400: %.3fx\n", scaling_rows.back().second / scaling_rows.front().second);
+      std::printf("geometry memory per field (segments, grid, sector table): shipped fields mean %.0f KB, max %.0f KB\n",
+                  shipped_mean_bytes / 1e3, static_cast<double>(shipped_max_bytes) / 1e3);
+      for (const auto& g : generated_memory) {
+        std::printf("  generated %4d segments: %7.0f KB (table cells %.3f m)\n", g["segments"].get<int>(),
+                    g["bytes"].get<double>() / 1e3, g["table_cell_m"].get<double>());
+      }
+      std::printf("large fields (geometry build, once per field):\n");
+      for (const auto& f : large) {
+        std::printf("  %-40s %6zu segments: %6.3f s, %8.1f MB (table cells %.3f m, %zu tabulated)\n",
+                    f["field"].get<std::string>().c_str(), f["segments"].get<std::size_t>(), f["build_seconds"].get<double>(),
+                    f["bytes"].get<double>() / 1e6, f["table_cell_m"].get<double>(), f["table_cells_tabulated"].get<std::size_t>());
+      }
     }
     return 0;
-  } catch (const cdb::InputError& e) {
-    std::fprintf(stderr, "psfc-bench: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "psfc-bench: %s\n", e.what());
-    return 1;
-  }
+  });
 }

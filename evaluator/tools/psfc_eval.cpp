@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "exit_status.hpp"
 #include <nlohmann/json.hpp>
 
 #include "pictures.hpp"
@@ -153,19 +154,5 @@ int main(int argc, char** argv) {
   app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")
       ->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;
-  try {
-    return run(args);
-  } catch (const CLI::ValidationError& e) {
-    std::cerr << "psfc-eval: " << e.what() << "\n" << kUsage << "\n";
-    return 2;
-  } catch (const cdb::InputError& e) {
-    std::cerr << "psfc-eval: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "psfc-eval: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "psfc-eval: " << e.what() << "\n";
-    return 1;
-  }
+  return psfc::tools::run_tool("psfc-eval", kUsage, args.table, [&] { return run(args); });
 }

@@ -24,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "exit_status.hpp"
 
 namespace {
 
@@ -39,9 +40,9 @@ struct Row {
 
 std::vector<Row> read_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read");
+  if (!in) throw std::invalid_argument(path + ": cannot read");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty");
+  if (!std::getline(in, line)) throw std::invalid_argument(path + ": empty");
   std::vector<std::string> header;
   {
     std::stringstream s(line);
@@ -49,7 +50,7 @@ std::vector<Row> read_csv(const std::string& path) {
   }
   auto column = [&](const char* name) {
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::runtime_error(path + ": no column \"" + name + "\"");
+    if (it == header.end()) throw std::invalid_argument(path + ": no column \"" + name + "\"");
     return static_cast<std::size_t>(it - header.begin());
   };
   std::array<std::size_t, 4> wc{}, tc{};
@@ -63,7 +64,7 @@ std::vector<Row> read_csv(const std::string& path) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    if (cells.size() < header.size()) throw std::runtime_error(path + ":" + std::to_string(number) + ": too few columns");
+    if (cells.size() < header.size()) throw std::invalid_argument(path + ":" + std::to_string(number) + ": too few columns");
     Row r{};
     for (std::size_t i = 0; i < 4; ++i) {
       r.weights[i] = std::stod(cells[wc[i]]);
@@ -71,7 +72,7 @@ std::vector<Row> read_csv(const std::string& path) {
     }
     rows.push_back(r);
   }
-  if (rows.empty()) throw std::runtime_error(path + ": no rows");
+  if (rows.empty()) throw std::invalid_argument(path + ": no rows");
   return rows;
 }
 
@@ -184,20 +185,17 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
 
 }  // namespace
 
+constexpr const char* kUsage = "usage: psfc-sweep-plot SWEEP.csv OUT.png [--title TEXT]";
+
 int main(int argc, char** argv) {
   CLI::App app{"psfc-sweep-plot: how each weight c1..c4 moves the four terms (scripts/sweep)"};
   std::string csv, png, title = "weight sweep";
   app.add_option("csv", csv, "sweep CSV with columns c1,c2,c3,c4,time,way,coll,wall")->required()->check(CLI::ExistingFile);
   app.add_option("png", png, "PNG to write")->required();
   app.add_option("--title", title, "title line");
-  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-sweep-plot",
-                                                          "usage: psfc-sweep-plot SWEEP.csv OUT.png [--title TEXT]"))
-    return *status;
-  try {
+  if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-sweep-plot", kUsage)) return *status;
+  return psfc::tools::run_tool("psfc-sweep-plot", kUsage, csv, [&] {
     plot(read_csv(csv), title, png);
-  } catch (const std::exception& e) {
-    std::cerr << "psfc-sweep-plot: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "exit_status.hpp"
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/controller.hpp"
@@ -372,13 +373,5 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", args.quiet, "no progress and no summary, only errors");
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-optimize", kUsage)) return *status;
   if (seed) args.seed = static_cast<std::uint64_t>(*seed);
-  try {
-    return run(args);
-  } catch (const cdb::InputError& e) {
-    std::cerr << "psfc-optimize: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "psfc-optimize: " << e.what() << "\n";
-    return 1;
-  }
+  return psfc::tools::run_tool("psfc-optimize", kUsage, args.experiment, [&] { return run(args); });
 }

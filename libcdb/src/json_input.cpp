@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <set>
+#include <new>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -233,11 +234,15 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", std::string("cannot open the file: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(file, "", "cannot read the file");
-  const std::string text = buffer.str();
-  return parse_json_text(text, file);
+  try {
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) throw InputError(file, "", "cannot read the file");
+    const std::string text = buffer.str();
+    return parse_json_text(text, file);
+  } catch (const std::bad_alloc&) {
+    throw InputError(file, "", "out of memory reading the file (is it far larger than an input of this kind?)");
+  }
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {

@@ -38,7 +38,7 @@ void draw(const eval::World& world, const eval::Recording& rec, const std::strin
   auto Y = [&](double y) { return h - y * scale; };
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 3);
-  for (const eval::Segment& s : world.geometry.segments) {
+  for (const eval::Segment& s : world.geometry->segments) {
     cairo_move_to(cr, X(s.a.x_m), Y(s.a.y_m));
     cairo_line_to(cr, X(s.b.x_m), Y(s.b.y_m));
     cairo_stroke(cr);

@@ -68,9 +68,9 @@ TEST_CASE("field: to_json round-trips", "[field]") {
 
 TEST_CASE("field: the world has the outer walls, the walls and the obstacle edges", "[field]") {
   const World w = make_world(field_from_json(good(), "good.json"));
-  CHECK(w.geometry.segments.size() == 4u + 1u + 3u);
-  CHECK(w.geometry.width_m == 10.0);
-  CHECK(w.geometry.height_m == 8.0);
+  CHECK(w.geometry->segments.size() == 4u + 1u + 3u);
+  CHECK(w.geometry->width_m == 10.0);
+  CHECK(w.geometry->height_m == 8.0);
 }
 
 TEST_CASE("field: bad fields name the file and the JSON path", "[field]") {
@@ -190,3 +190,30 @@ TEST_CASE("field: a malformed file names the file", "[field]") {
     CHECK_THAT(e.file(), Catch::Matchers::Contains("no-such-field.json"));
   }
 }
+
+TEST_CASE("field: the simulator's limits are refused with the path and the limit", "[field][limits]") {
+  nlohmann::json j = good();
+  j["size"] = {10.0, 333333.0};  // the fuzzers' out-of-memory field
+  expect_error(j, "/size/1", "at most 1000 m");
+  j["size"] = {1000.5, 10.0};
+  expect_error(j, "/size/0", "at most 1000 m");
+
+  // One wall too many: 4 outer walls + walls beyond kMaxFieldSegments.
+  nlohmann::json many = good();
+  many["obstacles"] = nlohmann::json::array();
+  many["walls"] = nlohmann::json::array();
+  for (std::size_t i = 0; i + kOuterWallCount < kMaxFieldSegments + 1; ++i) many["walls"].push_back({9.0, 7.0, 9.5, 7.5});
+  expect_error(many, "/walls", "at most 65534 segments");
+  // Within the limit by walls alone, beyond it with the obstacle's 3 edges.
+  many["walls"].erase(many["walls"].begin(), many["walls"].begin() + 2);
+  many["obstacles"] = good()["obstacles"];
+  expect_error(many, "/obstacles", "got 65536: 4 outer walls + 65529 walls + 3 obstacle edges");
+  // At the limit: accepted and built.
+  many["walls"].erase(many["walls"].begin(), many["walls"].begin() + 2);
+  const World w = make_world(field_from_json(many, "many.json"));
+  CHECK(w.geometry->segments.size() == kMaxFieldSegments);
+
+  // The library refuses the same without a file.
+  CHECK_THROWS_WITH(make_field_geometry(1001.0, 10.0, {}), Catch::Contains("at most 1000"));
+}
+

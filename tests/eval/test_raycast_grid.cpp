@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -230,4 +231,37 @@ TEST_CASE("max range: hits beyond it are misses - a hit exactly at it counts", "
   CHECK(field.grid.cast({2.0, 5.0}, {1.0, 0.0}, 3.0).t_m == 3.0);
   CHECK(field.grid.cast({2.0, 5.0}, {1.0, 0.0}, 2.5).segment == -1);
   CHECK(field.grid.cast({2.0, 5.0}, {1.0, 0.0}, 2.5).t_m == kNoHit);
+}
+
+TEST_CASE("grid: a cast resumed from t with a known best completes the caller's search exactly", "[grid]") {
+  // The sector table's fallback: the caller has tested every segment hit before from_t and
+  // holds the best of those; the grid's partial cast plus that best is the brute-force answer.
+  Rng rng(9091);
+  int rays = 0, mismatches = 0;
+  for (const auto& walls : {test::office_walls(rng, 96), test::random_segments(rng, 196, 10.0, 1.5)}) {
+    std::vector<Segment> segments = walls;
+    const RaycastGrid grid(segments);
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 origin{rng.uniform(0.0, 10.0), rng.uniform(0.0, 10.0)};
+      const double angle = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const Vec2 dir{std::cos(angle), std::sin(angle)};
+      const double from_t = rng.below(4) == 0 ? 0.0 : rng.uniform(0.0, 6.0);
+      // What the caller found: the best over the segments hit before from_t.
+      RayHit caller;
+      for (std::size_t k = 0; k < segments.size(); ++k) {
+        const double t = ray_segment_t(origin, dir, segments[k]);
+        if (t < from_t && t <= 5.0 && (t < caller.t_m || (t == caller.t_m && static_cast<int>(k) < caller.segment))) {
+          caller = {t, static_cast<int>(k)};
+        }
+      }
+      const RayHit rest = grid.cast(origin, dir, 5.0, from_t, caller.t_m);
+      RayHit combined = caller;
+      if (rest.segment >= 0 && (rest.t_m < combined.t_m || (rest.t_m == combined.t_m && rest.segment < combined.segment))) combined = rest;
+      const RayHit brute = ray_cast_brute_force(segments, origin, dir, 5.0);
+      ++rays;
+      mismatches += !(combined.t_m == brute.t_m && combined.segment == brute.segment);
+    }
+  }
+  CHECK(rays == 40000);
+  CHECK(mismatches == 0);
 }

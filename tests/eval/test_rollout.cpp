@@ -29,7 +29,7 @@ TEST_CASE("rollout: driven straight into a wall, one collision episode, outside 
   CHECK(out.steps == 200);
   CHECK(rec.steps.size() == 200u);
   // Outside the wall: the body never overlaps it, and it got within one step (0.05 m) of it.
-  for (const StepRecord& r : rec.steps) CHECK_FALSE(disc_overlaps_any(world.geometry.grid, {r.pose.x_m, r.pose.y_m}, 0.2));
+  for (const StepRecord& r : rec.steps) CHECK_FALSE(disc_overlaps_any(world.geometry->grid, {r.pose.x_m, r.pose.y_m}, 0.2));
   CHECK(out.final_pose.x_m < 2.8);
   CHECK(out.final_pose.x_m > 2.75);
   CHECK(out.final_pose.y_m == 5.0);

@@ -4,6 +4,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -125,4 +126,22 @@ TEST_CASE("bad input and misuse exit with status 2") {
   const auto missing = run_tool(kExe, "nosuch.json " + field("field01"), dir);
   CHECK(missing.status == 2);
   CHECK(missing.err.find("nosuch.json") != std::string::npos);
+}
+
+TEST_CASE("a field too large for the memory at hand: status 2 and one line naming the file") {
+#if defined(__SANITIZE_ADDRESS__)
+  SKIP("AddressSanitizer reserves more address space than the limit this test sets");
+#else
+  // 1 x 1 km, within the loader's limits, needs about 45 MB of geometry; 80 MB of address
+  // space in all is not enough for that beside the program itself.
+  const fs::path dir = fresh_dir("eval-memory");
+  write_text(dir / "hall.json",
+             R"({"name": "hall", "size": [1000, 1000], "start": [500, 500, 0], "targets": [[510, 500]]})");
+  const std::string hall = (dir / "hall.json").string();
+  const auto r = run_tool("ulimit -v 80000; " + kExe, "sfcr " + hall, dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Matchers::StartsWith("psfc-eval: " + hall + ": (root): out of memory"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.out.empty());
+#endif
 }

@@ -2,10 +2,11 @@
 // built from it once (geometry + ray-cast grid) for every rollout on it.
 //
 //   psfc::eval::World world = psfc::eval::load_world("experiments/fields/field06.json");
-//   // world.field.targets, world.geometry.grid, ...
+//   // world.field.targets, world.geometry->grid, ...
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,11 +54,14 @@ struct Field {
                                     const RobotParams& robot = {});
 [[nodiscard]] nlohmann::json to_json(const Field& field);
 
-/// A field ready for rollouts: the field and its geometry (segments + grid), built once and
-/// shared read-only by every rollout and thread.
+/// A field ready for rollouts: the field and its geometry (segments + grid + sector table),
+/// built once and shared read-only by every rollout and thread. Copies share the geometry, so
+/// fields that differ only in their start, targets or time limit (several routes through one
+/// layout) cost one geometry: copy the World and change those, never its size, walls or
+/// obstacles.
 struct World {
-  Field field;              ///< as read
-  FieldGeometry geometry;   ///< outer walls + walls + obstacle edges, with the grid
+  Field field;                                    ///< as read
+  std::shared_ptr<const FieldGeometry> geometry;  ///< outer walls + walls + obstacle edges, with the grid
 };
 [[nodiscard]] World make_world(Field field);
 [[nodiscard]] World load_world(const std::filesystem::path& path, const RobotParams& robot = {});

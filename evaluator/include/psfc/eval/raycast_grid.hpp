@@ -45,7 +45,16 @@ class RaycastGrid {
 
   /// Nearest hit of the ray origin + t·dir with 0 ≤ t ≤ max_range_m (dir a unit vector, t in
   /// metres); equals ray_cast_brute_force over the same segments to the last bit.
-  [[nodiscard]] RayHit cast(Vec2 origin, Vec2 dir, double max_range_m) const noexcept;
+  [[nodiscard]] RayHit cast(Vec2 origin, Vec2 dir, double max_range_m) const noexcept {
+    return cast(origin, dir, max_range_m, 0.0, kNoHit);
+  }
+  /// The rest of a cast whose caller has already tested every segment hit nearer than
+  /// from_t_m and knows a hit at known_best_m: the traversal starts where the ray reaches
+  /// from_t_m and stops once no later cell can hold a hit at or below known_best_m. The result
+  /// is a brute-force hit (or none) that is at most, in (t, index) order, every brute-force hit
+  /// with from_t_m ≤ t ≤ known_best_m; so the lesser of it and the caller's best is exact.
+  [[nodiscard]] RayHit cast(Vec2 origin, Vec2 dir, double max_range_m, double from_t_m,
+                            double known_best_m) const noexcept;
 
   /// Cell side chosen when GridOptions::cell_size_m is 0 [m]: 0.7·sqrt(area / segments),
   /// clamped to [0.25, 1] m (1 m for a 50-segment 10x10 m office, 0.35 m at 400 segments).
@@ -71,6 +80,10 @@ class RaycastGrid {
   }
   /// Total entries over all cells (a segment counts once per cell it is in).
   [[nodiscard]] std::size_t entry_count() const noexcept { return entries_.size(); }
+  /// Heap memory held [bytes].
+  [[nodiscard]] std::size_t memory_bytes() const noexcept {
+    return cell_begin_.capacity() * sizeof(std::uint32_t) + entries_.capacity() * sizeof(Entry);
+  }
 
  private:
   double x0_m_ = 0.0;           // lower-left corner of the grid [m]
