@@ -58,6 +58,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 find_package(CLI11 REQUIRED)
 
+add_subdirectory(libio)
 add_subdirectory(libpso)
 add_subdirectory(libcdb)
 add_subdirectory(evaluator)

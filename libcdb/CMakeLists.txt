@@ -4,7 +4,6 @@ add_library(psfc_cdb
   src/context.cpp
   src/controller.cpp
   src/fll.cpp
-  src/json_input.cpp
   src/rule_codes.cpp
   src/rule_table.cpp)
 add_library(psfc::cdb ALIAS psfc_cdb)
@@ -12,7 +11,7 @@ target_include_directories(psfc_cdb PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(psfc_cdb PUBLIC cxx_std_20)
-target_link_libraries(psfc_cdb PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(psfc_cdb PUBLIC psfc::io nlohmann_json::nlohmann_json)
 set_target_properties(psfc_cdb PROPERTIES EXPORT_NAME cdb OUTPUT_NAME psfc_cdb)
 
 install(TARGETS psfc_cdb EXPORT psfcTargets

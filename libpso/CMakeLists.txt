@@ -11,7 +11,7 @@ target_include_directories(psfc_pso PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(psfc_pso PUBLIC cxx_std_20)
-target_link_libraries(psfc_pso PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(psfc_pso PUBLIC psfc::io Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 install(TARGETS psfc_pso EXPORT psfcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/field.hpp"
 
@@ -15,8 +15,8 @@ namespace psfc::eval {
 namespace {
 
 namespace fs = std::filesystem;
-using cdb::InputError;
-using cdb::JsonObjectReader;
+using io::InputError;
+using io::JsonObjectReader;
 
 const std::vector<std::string> kVelocityNames = {"inertia", "constriction", "spso2011"};
 const std::vector<std::string> kInertiaNames = {"constant", "linear", "sigmoid"};
@@ -62,10 +62,10 @@ void check_format(JsonObjectReader& root) {
 
 Weights read_weights(JsonObjectReader r) {
   Weights w;
-  w.c1 = r.number("c1", cdb::kNonNegative);
-  w.c2 = r.number("c2", cdb::kNonNegative);
-  w.c3 = r.number("c3", cdb::kNonNegative);
-  w.c4 = r.number("c4", cdb::kNonNegative);
+  w.c1 = r.number("c1", io::kNonNegative);
+  w.c2 = r.number("c2", io::kNonNegative);
+  w.c3 = r.number("c3", io::kNonNegative);
+  w.c4 = r.number("c4", io::kNonNegative);
   r.finish();
   return w;
 }
@@ -82,11 +82,11 @@ SwarmSettings read_swarm(JsonObjectReader r) {
   s.stall_iterations = count_or(r, "stall_iterations", s.stall_iterations, 0);
   s.velocity = enum_at<pso::VelocityRule>(kVelocityNames, r.choice_or("velocity", "inertia", kVelocityNames));
   s.inertia = enum_at<pso::InertiaSchedule>(kInertiaNames, r.choice_or("inertia", "sigmoid", kInertiaNames));
-  s.inertia_start = r.number_or("inertia_start", s.inertia_start, cdb::kNonNegative);
-  s.inertia_end = r.number_or("inertia_end", s.inertia_end, cdb::kNonNegative);
+  s.inertia_start = r.number_or("inertia_start", s.inertia_start, io::kNonNegative);
+  s.inertia_end = r.number_or("inertia_end", s.inertia_end, io::kNonNegative);
   s.sigmoid_n = r.number_or("sigmoid_n", s.sigmoid_n, {.min = 0.0, .max = 1.0});
-  if (r.has("cognitive")) s.cognitive = r.number("cognitive", cdb::kNonNegative);
-  if (r.has("social")) s.social = r.number("social", cdb::kNonNegative);
+  if (r.has("cognitive")) s.cognitive = r.number("cognitive", io::kNonNegative);
+  if (r.has("social")) s.social = r.number("social", io::kNonNegative);
   s.topology = enum_at<pso::Topology>(kTopologyNames, r.choice_or("topology", "global_best", kTopologyNames));
   s.informants = count_or(r, "informants", s.informants, 1);
   s.velocity_clamp = r.number_or("velocity_clamp", s.velocity_clamp);
@@ -135,15 +135,15 @@ std::vector<fs::path> read_fields(JsonObjectReader& r, const fs::path& file,
   std::vector<fs::path> out;
   contents = nlohmann::json::array();
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string at = cdb::json_pointer_append(r.pointer("fields"), i);
+    const std::string at = io::json_pointer_append(r.pointer("fields"), i);
     if (!list[i].is_string()) {
-      throw InputError(r.file(), at, "expected a field file name (a string), got " + cdb::json_type_name(list[i]));
+      throw InputError(r.file(), at, "expected a field file name (a string), got " + io::json_type_name(list[i]));
     }
     const fs::path p = relative_to(file, list[i].get<std::string>());
     if (fs::is_directory(p)) throw InputError(r.file(), at, "expected a field file, got a directory: " + p.string());
     if (!fs::is_regular_file(p)) throw InputError(r.file(), at, "no such field file: " + p.string());
     contents.push_back(referred(r.file(), at, [&] {
-      nlohmann::json doc = cdb::read_json_file(p);
+      nlohmann::json doc = io::read_json_file(p);
       (void)field_from_json(doc, p.string());  // validates
       return doc;
     }));
@@ -189,13 +189,13 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   if (root.has("swarm")) s.swarm = read_swarm(root.object("swarm"));
   if (root.has("protect")) {
     JsonObjectReader p = root.object("protect");
-    s.protect.penalty = p.number_or("penalty", s.protect.penalty, cdb::kNonNegative);
+    s.protect.penalty = p.number_or("penalty", s.protect.penalty, io::kNonNegative);
     p.finish();
   }
   const double seed = root.number_or("seed", 1.0, {.min = 0.0, .max = 9007199254740992.0});
   if (seed != static_cast<double>(static_cast<std::uint64_t>(seed))) root.fail("seed", "expected a whole number");
   s.seed = static_cast<std::uint64_t>(seed);
-  s.sonar_noise_std_m = root.number_or("sonar_noise_std_m", 0.0, cdb::kNonNegative);
+  s.sonar_noise_std_m = root.number_or("sonar_noise_std_m", 0.0, io::kNonNegative);
   out.canonical = {{"bbc", s.bbc},           {"fields", field_contents},
                    {"weights", weights_json(s.weights)}, {"swarm", swarm_json(s.swarm)},
                    {"protect", {{"penalty", s.protect.penalty}}},
@@ -231,7 +231,7 @@ std::string content_hash(const std::string& bytes) {
 }
 
 Experiment load_experiment(const fs::path& path, const ExperimentOverrides& overrides) {
-  const nlohmann::json doc = cdb::read_json_file(path);
+  const nlohmann::json doc = io::read_json_file(path);
   const std::string file = path.string();
   JsonObjectReader root(doc, file);
   check_format(root);
@@ -265,15 +265,15 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
     const nlohmann::json& list = root.array("stages");
     if (list.empty()) root.fail("stages", "expected at least one stage file");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string at = cdb::json_pointer_append(root.pointer("stages"), i);
+      const std::string at = io::json_pointer_append(root.pointer("stages"), i);
       if (!list[i].is_string()) {
-        throw InputError(file, at, "expected a stage experiment file (a string), got " + cdb::json_type_name(list[i]));
+        throw InputError(file, at, "expected a stage experiment file (a string), got " + io::json_type_name(list[i]));
       }
       const fs::path stage_path = relative_to(path, list[i].get<std::string>());
       if (fs::is_directory(stage_path)) throw InputError(file, at, "expected a stage experiment file, got a directory: " + stage_path.string());
       if (!fs::is_regular_file(stage_path)) throw InputError(file, at, "no such stage file: " + stage_path.string());
       StageRead s = referred(file, at, [&] {
-        const nlohmann::json stage_doc = cdb::read_json_file(stage_path);
+        const nlohmann::json stage_doc = io::read_json_file(stage_path);
         JsonObjectReader stage_root(stage_doc, stage_path.string());
         check_format(stage_root);
         if (stage_root.has("stages")) stage_root.fail("stages", "a stage may not itself have stages");

@@ -6,15 +6,15 @@
 #include <string>
 #include <utility>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 namespace psfc::eval {
 
 namespace {
 
-using cdb::InputError;
-using cdb::JsonObjectReader;
-using cdb::json_pointer_append;
+using io::InputError;
+using io::JsonObjectReader;
+using io::json_pointer_append;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -55,7 +55,7 @@ Field field_from_json(const nlohmann::json& json, const std::string& file, const
   field.name = root.string("name");
   field.description = root.string_or("description", "");
   if (root.has("size")) {
-    const auto size = root.numbers<2>("size", cdb::kPositive);
+    const auto size = root.numbers<2>("size", io::kPositive);
     for (std::size_t i = 0; i < 2; ++i) {
       if (size[i] > kMaxFieldSideM) {
         throw InputError(file, json_pointer_append(root.pointer("size"), i),
@@ -100,17 +100,17 @@ Field field_from_json(const nlohmann::json& json, const std::string& file, const
     for (std::size_t i = 0; i < polys.size(); ++i) {
       const std::string at = json_pointer_append(root.pointer("obstacles"), i);
       const nlohmann::json& p = polys[i];
-      if (!p.is_array()) throw InputError(file, at, "expected a polygon (an array of [x, y] points), got " + cdb::json_type_name(p));
+      if (!p.is_array()) throw InputError(file, at, "expected a polygon (an array of [x, y] points), got " + io::json_type_name(p));
       if (p.size() < 3) throw InputError(file, at, "a polygon needs at least 3 points, got " + std::to_string(p.size()));
       std::vector<Vec2> poly;
       for (std::size_t k = 0; k < p.size(); ++k) {
         const std::string pk = json_pointer_append(at, k);
         if (!p[k].is_array() || p[k].size() != 2) {
           throw InputError(file, pk, "expected a point [x, y], got " +
-                                         (p[k].is_array() ? std::to_string(p[k].size()) + " elements" : cdb::json_type_name(p[k])));
+                                         (p[k].is_array() ? std::to_string(p[k].size()) + " elements" : io::json_type_name(p[k])));
         }
-        const double x = cdb::checked_number(p[k][0], file, json_pointer_append(pk, 0));
-        const double y = cdb::checked_number(p[k][1], file, json_pointer_append(pk, 1));
+        const double x = io::checked_number(p[k][0], file, json_pointer_append(pk, 0));
+        const double y = io::checked_number(p[k][1], file, json_pointer_append(pk, 1));
         if (!inside_box(x, y, w, h)) throw InputError(file, pk, "point " + point_text(x, y) + " outside the " + fmt(w) + " x " + fmt(h) + " m field");
         poly.push_back({x, y});
       }
@@ -170,13 +170,13 @@ Field field_from_json(const nlohmann::json& json, const std::string& file, const
     field.targets.push_back({x, y});
   }
 
-  field.time_limit_s = root.number_or("time_limit_s", field.time_limit_s, cdb::kPositive);
+  field.time_limit_s = root.number_or("time_limit_s", field.time_limit_s, io::kPositive);
 
   if (root.has("situations")) {
     const nlohmann::json& s = root.array("situations");
     for (std::size_t i = 0; i < s.size(); ++i) {
       const std::string at = json_pointer_append(root.pointer("situations"), i);
-      if (!s[i].is_number_integer()) throw InputError(file, at, "expected a bbc (an integer 0..7), got " + cdb::json_type_name(s[i]));
+      if (!s[i].is_number_integer()) throw InputError(file, at, "expected a bbc (an integer 0..7), got " + io::json_type_name(s[i]));
       const auto v = s[i].get<long long>();
       if (v < 0 || v > 7) throw InputError(file, at, "expected a bbc 0..7, got " + std::to_string(v));
       field.situations.push_back(static_cast<int>(v));
@@ -187,7 +187,7 @@ Field field_from_json(const nlohmann::json& json, const std::string& file, const
 }
 
 Field load_field(const std::filesystem::path& path, const RobotParams& robot) {
-  return field_from_json(cdb::read_json_file(path), path.string(), robot);
+  return field_from_json(io::read_json_file(path), path.string(), robot);
 }
 
 nlohmann::json to_json(const Field& field) {

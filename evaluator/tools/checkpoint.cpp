@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/pso/pso.hpp"
 
@@ -29,18 +29,18 @@ void check_swarm_state(const nlohmann::json& state, const std::string& file, con
   try {
     (void)pso::Swarm::from_state(problem, eval::swarm_options(stage, c.table), state);
   } catch (const pso::StateError& error) {
-    throw cdb::InputError(file, "/swarm" + error.path(), without_path(error));
+    throw io::InputError(file, "/swarm" + error.path(), without_path(error));
   }
 }
 
 // One finished stage's summary: the counts the resumed run adds up must be there.
 void check_stage_done(const nlohmann::json& done, const std::string& file, const std::string& pointer) {
-  if (!done.is_object()) throw cdb::InputError(file, pointer, "expected a stage summary object, got " + cdb::json_type_name(done));
+  if (!done.is_object()) throw io::InputError(file, pointer, "expected a stage summary object, got " + io::json_type_name(done));
   for (const char* key : {"evaluations", "cache_hits"}) {
     const auto it = done.find(key);
-    if (it == done.end()) throw cdb::InputError(file, pointer, std::string("missing required key \"") + key + "\"");
+    if (it == done.end()) throw io::InputError(file, pointer, std::string("missing required key \"") + key + "\"");
     if (!it->is_number_integer() || (!it->is_number_unsigned() && it->get<std::int64_t>() < 0)) {
-      throw cdb::InputError(file, cdb::json_pointer_append(pointer, std::string_view(key)),
+      throw io::InputError(file, io::json_pointer_append(pointer, std::string_view(key)),
                             "expected a non-negative integer, got " + it->dump());
     }
   }
@@ -49,7 +49,7 @@ void check_stage_done(const nlohmann::json& done, const std::string& file, const
 }  // namespace
 
 Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& file, const eval::Experiment& e) {
-  cdb::JsonObjectReader r(doc, file);
+  io::JsonObjectReader r(doc, file);
   if (r.string("format") != kCheckpointFormat) r.fail("format", std::string("expected \"") + kCheckpointFormat + "\"");
   r.integer("version", kCheckpointVersion, kCheckpointVersion);
   (void)r.string("experiment");
@@ -64,25 +64,25 @@ Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& fi
   if (!c.swarm.is_null() && !c.swarm.is_object()) r.fail("swarm", "expected a swarm state object or null");
   try {
     c.table = cdb::rule_table_from_json(r.value("table"), file);
-  } catch (const cdb::InputError& error) {  // the table's paths are relative to "/table"
-    throw cdb::InputError(file, r.pointer("table") + error.json_path(), error.message());
+  } catch (const io::InputError& error) {  // the table's paths are relative to "/table"
+    throw io::InputError(file, r.pointer("table") + error.json_path(), error.message());
   }
   c.stages_done = r.value("stages_done");
   if (!c.stages_done.is_array() || c.stages_done.size() != c.stage) {
     r.fail("stages_done", "expected an array with one entry per finished stage");
   }
   for (std::size_t i = 0; i < c.stages_done.size(); ++i) {
-    check_stage_done(c.stages_done[i], file, cdb::json_pointer_append(r.pointer("stages_done"), i));
+    check_stage_done(c.stages_done[i], file, io::json_pointer_append(r.pointer("stages_done"), i));
   }
   c.log = r.string("log");
-  c.elapsed_s = r.number("elapsed_s", cdb::kNonNegative);
+  c.elapsed_s = r.number("elapsed_s", io::kNonNegative);
   r.finish();
   if (!c.swarm.is_null()) check_swarm_state(c.swarm, file, e, c);
   return c;
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path, const eval::Experiment& e) {
-  return checkpoint_from_json(cdb::read_json_file(path), path.string(), e);
+  return checkpoint_from_json(io::read_json_file(path), path.string(), e);
 }
 
 }  // namespace psfc::tools

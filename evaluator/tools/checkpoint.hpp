@@ -29,7 +29,7 @@ struct Checkpoint {
   double elapsed_s = 0.0;                              ///< run time before the interruption, s
 };
 
-/// Checks `doc` (read from `file`) against experiment `e`; throws cdb::InputError naming the file
+/// Checks `doc` (read from `file`) against experiment `e`; throws io::InputError naming the file
 /// and JSON path of the first fault. Each finished stage's summary must be an object with
 /// whole-number "evaluations" and "cache_hits" (the resumed run adds them up); its other members
 /// are copied into the table's provenance unchecked. The swarm state is checked here too

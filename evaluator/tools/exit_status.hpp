@@ -1,6 +1,6 @@
 // How every psfc tool ends when something goes wrong: one line on stderr and an exit status,
 // the same for every tool.
-//   2  bad input or misuse: a file and JSON path to fix (cdb::InputError), a command-line value
+//   2  bad input or misuse: a file and JSON path to fix (io::InputError), a command-line value
 //      that does not fit (CLI::ValidationError, followed by the usage line), a value a library
 //      refused (std::invalid_argument), or memory running out (the input is too large for this
 //      machine; the line names the input the tool was working on);
@@ -21,7 +21,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 namespace psfc::tools {
 
@@ -33,7 +33,7 @@ int run_tool(std::string_view tool, std::string_view usage, std::string_view inp
     } catch (const CLI::ValidationError& e) {
       std::cerr << tool << ": " << e.what() << "\n" << usage << "\n";
       return 2;
-    } catch (const cdb::InputError& e) {
+    } catch (const io::InputError& e) {
       std::cerr << tool << ": " << e.what() << "\n";
       return 2;
     } catch (const std::invalid_argument& e) {

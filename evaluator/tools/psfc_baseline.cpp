@@ -9,7 +9,7 @@
 
 #include "command_line.hpp"
 #include "exit_status.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 #include "psfc_baseline_functions.hpp"
 #include "psfc_baseline_rules.hpp"

@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/experiment.hpp"
 #include "psfc/pso/pso.hpp"
@@ -32,6 +32,7 @@ namespace psfc::baseline {
 namespace {
 
 namespace cdb = psfc::cdb;
+namespace io = psfc::io;
 namespace eval = psfc::eval;
 namespace pso = psfc::pso;
 namespace tools = psfc::tools;
@@ -71,30 +72,30 @@ nlohmann::json rules_in_words(int bbc, const std::vector<int>& codes) {
 
 // The optimum of a committed `rules --exhaustive --json` output, for this very experiment.
 Optimum read_optimum(const std::string& file, const eval::Experiment& e, std::size_t dimension) {
-  const nlohmann::json doc = cdb::read_json_file(file);
+  const nlohmann::json doc = io::read_json_file(file);
   const auto hash = doc.find("experiment_hash");
   if (!doc.is_object() || hash == doc.end() || !hash->is_string())
-    throw cdb::InputError(file, "/experiment_hash", "expected the experiment hash string of a `psfc-baseline rules --exhaustive --json` output");
+    throw io::InputError(file, "/experiment_hash", "expected the experiment hash string of a `psfc-baseline rules --exhaustive --json` output");
   if (hash->get<std::string>() != e.hash)
-    throw cdb::InputError(file, "/experiment_hash",
+    throw io::InputError(file, "/experiment_hash",
                           "the optimum was computed for " + hash->get<std::string>() + ", " + e.file.string() +
                               " is now " + e.hash + " (re-run --exhaustive)");
   const auto opt = doc.find("optimum");
-  if (opt == doc.end() || !opt->is_object()) throw cdb::InputError(file, "/optimum", "expected an object");
+  if (opt == doc.end() || !opt->is_object()) throw io::InputError(file, "/optimum", "expected an object");
   Optimum o;
   if (!opt->contains("fitness") || !(*opt)["fitness"].is_number())
-    throw cdb::InputError(file, "/optimum/fitness", "expected a number");
+    throw io::InputError(file, "/optimum/fitness", "expected a number");
   o.fitness = (*opt)["fitness"].get<double>();
   if (!opt->contains("count") || !(*opt)["count"].is_number_unsigned() || (*opt)["count"].get<std::size_t>() == 0)
-    throw cdb::InputError(file, "/optimum/count", "expected a positive integer");
+    throw io::InputError(file, "/optimum/count", "expected a positive integer");
   o.count = (*opt)["count"].get<std::size_t>();
   const auto codes = opt->find("codes");
   if (codes == opt->end() || !codes->is_array() || codes->size() != dimension)
-    throw cdb::InputError(file, "/optimum/codes", "expected an array of " + std::to_string(dimension) + " codes");
+    throw io::InputError(file, "/optimum/codes", "expected an array of " + std::to_string(dimension) + " codes");
   for (std::size_t i = 0; i < dimension; ++i) {
     const auto& c = (*codes)[i];
     if (!c.is_number_integer() || c.get<int>() < -1 || c.get<int>() > 1)
-      throw cdb::InputError(file, "/optimum/codes/" + std::to_string(i), "expected -1, 0 or 1");
+      throw io::InputError(file, "/optimum/codes/" + std::to_string(i), "expected -1, 0 or 1");
     o.codes.push_back(c.get<int>());
   }
   o.evaluated = opt->value("evaluated", std::size_t{0});

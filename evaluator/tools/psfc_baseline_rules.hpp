@@ -47,7 +47,7 @@ const std::vector<std::string>& rules_method_names();
 CLI::App* add_rules_command(CLI::App& app, RulesOptions& options);
 
 /// Runs it; prints the report (or JSON) on stdout and returns the exit status. Throws
-/// cdb::InputError for a bad experiment or optimum file, RulesMisuse as described there.
+/// io::InputError for a bad experiment or optimum file, RulesMisuse as described there.
 int run_rules(const RulesOptions& options);
 
 }  // namespace psfc::baseline

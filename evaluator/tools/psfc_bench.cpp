@@ -25,7 +25,7 @@
 #include "exit_status.hpp"
 #include <nlohmann/json.hpp>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"

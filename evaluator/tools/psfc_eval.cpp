@@ -19,7 +19,7 @@
 
 #include "pictures.hpp"
 #include "psfc/cdb/controller.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/experiment.hpp"
@@ -31,6 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace cdb = psfc::cdb;
+namespace io = psfc::io;
 namespace eval = psfc::eval;
 namespace tools = psfc::tools;
 
@@ -53,9 +54,9 @@ cdb::RuleTable load_table(const std::string& name) {
   for (const auto& n : names) {
     if (n == name) return cdb::named_table(name);
   }
-  if (fs::is_directory(name)) throw cdb::InputError(name, "", "expected a rule-table file, got a directory");
+  if (fs::is_directory(name)) throw io::InputError(name, "", "expected a rule-table file, got a directory");
   if (!fs::is_regular_file(name)) {
-    throw cdb::InputError(name, "", "no such rule-table file (and not a named table: sfcr)");
+    throw io::InputError(name, "", "no such rule-table file (and not a named table: sfcr)");
   }
   return cdb::load_rule_table(name);
 }

@@ -25,7 +25,8 @@
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/controller.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/atomic_file.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
@@ -40,6 +41,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace cdb = psfc::cdb;
+namespace io = psfc::io;
 namespace eval = psfc::eval;
 namespace pso = psfc::pso;
 namespace tools = psfc::tools;
@@ -111,7 +113,7 @@ nlohmann::json terms_json(const eval::FitnessTerms& t) {
 
 void write_outputs(const fs::path& path, const std::string& text) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  cdb::write_file_atomically(path, text);
+  io::write_file_atomically(path, text);
 }
 
 std::string shell_quote(const std::string& s) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 namespace psfc::cdb {
 
@@ -259,7 +259,7 @@ nlohmann::json to_json(const BehaviourParams& params) {
 
 BehaviourParams behaviour_params_from_json(const nlohmann::json& json, const std::string& file,
                                            const std::string& json_path) {
-  JsonObjectReader root(json, file, json_path);
+  io::JsonObjectReader root(json, file, json_path);
   BehaviourParams p;
   p.t_norm = root.choice_or("t_norm", "min", {"min", "product"}) == "min" ? TNorm::min : TNorm::product;
   for (const char* group : {"goal", "wall", "obs"}) {
@@ -267,7 +267,7 @@ BehaviourParams behaviour_params_from_json(const nlohmann::json& json, const std
       (void)root.optional_value(group);
       continue;
     }
-    JsonObjectReader reader = root.object(group);
+    io::JsonObjectReader reader = root.object(group);
     std::vector<std::string> arrays_read;
     for_each_number(p, [&](const std::string& name, double& x, Kind, double, double) {
       const auto dot = name.find('.');
@@ -293,7 +293,7 @@ BehaviourParams behaviour_params_from_json(const nlohmann::json& json, const std
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
-    throw InputError(file, json_path, e.what());
+    throw io::InputError(file, json_path, e.what());
   }
   return p;
 }

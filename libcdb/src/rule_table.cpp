@@ -5,7 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/atomic_file.hpp"
+#include "psfc/io/json_reader.hpp"
 
 namespace psfc::cdb {
 
@@ -107,15 +108,15 @@ void print(const nlohmann::ordered_json& j, int indent, std::string& out) {
   }
 }
 
-NearTerm read_near(JsonObjectReader& memberships, std::string_view key, NearTerm fallback) {
+NearTerm read_near(io::JsonObjectReader& memberships, std::string_view key, NearTerm fallback) {
   if (!memberships.has(key)) {
     (void)memberships.optional_value(key);
     return fallback;
   }
-  JsonObjectReader term = memberships.object(key);
+  io::JsonObjectReader term = memberships.object(key);
   NearTerm t{};
-  t.a_m = term.number("a", kNonNegative);
-  t.b_m = term.number("b", kNonNegative);
+  t.a_m = term.number("a", io::kNonNegative);
+  t.b_m = term.number("b", io::kNonNegative);
   if (!(t.a_m < t.b_m)) {
     term.fail("b", "NEAR needs a < b, got a = " + term.value("a").dump() + " and b = " +
                        term.value("b").dump());
@@ -124,7 +125,7 @@ NearTerm read_near(JsonObjectReader& memberships, std::string_view key, NearTerm
   return t;
 }
 
-void check_names(JsonObjectReader& root, std::string_view key, const auto& names) {
+void check_names(io::JsonObjectReader& root, std::string_view key, const auto& names) {
   const nlohmann::json* v = root.optional_value(key);
   if (v == nullptr) return;
   nlohmann::json expected = nlohmann::json::array();
@@ -136,16 +137,16 @@ void check_names(JsonObjectReader& root, std::string_view key, const auto& names
 
 RuleCode read_code(const nlohmann::json& v, const std::string& file, const std::string& pointer) {
   if (!v.is_array() || v.size() != kInputCount) {
-    throw InputError(file, pointer,
+    throw io::InputError(file, pointer,
                      "expected an array of 5 codes (d_front, d_left, d_right, d_goal, delta_goal), got " +
-                         (v.is_array() ? "an array of " + std::to_string(v.size()) : json_type_name(v)));
+                         (v.is_array() ? "an array of " + std::to_string(v.size()) : io::json_type_name(v)));
   }
   RuleCode code{};
   for (std::size_t j = 0; j < kInputCount; ++j) {
     const nlohmann::json& c = v[j];
     const bool ok = c.is_number_integer() && c.get<std::int64_t>() >= -1 && c.get<std::int64_t>() <= 1;
     if (!ok) {
-      throw InputError(file, json_pointer_append(pointer, j),
+      throw io::InputError(file, io::json_pointer_append(pointer, j),
                        "expected a rule code -1, 0 or 1, got " + c.dump());
     }
     code[j] = static_cast<std::int8_t>(c.get<int>());
@@ -220,15 +221,15 @@ std::string rule_table_text(const RuleTable& table) {
 }
 
 void save_rule_table(const RuleTable& table, const std::filesystem::path& path) {
-  write_file_atomically(path, rule_table_text(table));
+  io::write_file_atomically(path, rule_table_text(table));
 }
 
 RuleTable load_rule_table(const std::filesystem::path& path) {
-  return rule_table_from_json(read_json_file(path), path.string());
+  return rule_table_from_json(io::read_json_file(path), path.string());
 }
 
 RuleTable rule_table_from_json(const nlohmann::json& json, const std::string& file) {
-  JsonObjectReader root(json, file);
+  io::JsonObjectReader root(json, file);
   const std::string format = root.string("format");
   if (format != kRuleTableFormat) {
     root.fail("format", "expected " + in_quotes(kRuleTableFormat) + ", got " + in_quotes(format));
@@ -244,14 +245,14 @@ RuleTable rule_table_from_json(const nlohmann::json& json, const std::string& fi
   check_names(root, "behaviours", kBehaviourNames);
 
   if (root.has("memberships")) {
-    JsonObjectReader m = root.object("memberships");
+    io::JsonObjectReader m = root.object("memberships");
     Memberships& out = table.memberships;
     out.d_front = read_near(m, "d_front", out.d_front);
     out.d_left = read_near(m, "d_left", out.d_left);
     out.d_right = read_near(m, "d_right", out.d_right);
     out.d_goal = read_near(m, "d_goal", out.d_goal);
     if (m.has("delta_goal")) {
-      JsonObjectReader d = m.object("delta_goal");
+      io::JsonObjectReader d = m.object("delta_goal");
       out.aligned_c_rad = d.number("c", {.min = 0.0, .max = std::numbers::pi, .min_exclusive = true});
       d.finish();
     } else {
@@ -275,14 +276,14 @@ RuleTable rule_table_from_json(const nlohmann::json& json, const std::string& fi
   const nlohmann::json& bbcs = root.array("bbcs");
   std::array<std::string, kBbcCount> first_at{};
   for (std::size_t i = 0; i < bbcs.size(); ++i) {
-    JsonObjectReader entry(bbcs[i], file, json_pointer_append(root.pointer("bbcs"), i));
+    io::JsonObjectReader entry(bbcs[i], file, io::json_pointer_append(root.pointer("bbcs"), i));
     const int k = entry.integer("bbc", 0, kBbcCount - 1);
     if (table.from_file[k]) {
       entry.fail("bbc", "bbc " + std::to_string(k) + " is given twice (first at " + first_at[k] + ")");
     }
     table.from_file[k] = true;
     first_at[k] = entry.pointer();
-    JsonObjectReader codes = entry.object("codes");
+    io::JsonObjectReader codes = entry.object("codes");
     BbcRules rules;
     for (int b = 0; b < kBehaviourCount; ++b) {
       const std::string_view name = kBehaviourNames[b];
@@ -305,7 +306,7 @@ RuleTable rule_table_from_json(const nlohmann::json& json, const std::string& fi
   }
 
   if (const nlohmann::json* p = root.optional_value("provenance")) {
-    if (!p->is_object()) root.fail("provenance", "expected an object, got " + json_type_name(*p));
+    if (!p->is_object()) root.fail("provenance", "expected an object, got " + io::json_type_name(*p));
     table.provenance = *p;
   }
   root.finish();

@@ -15,7 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/fitness.hpp"
 #include "psfc/eval/rollout.hpp"

@@ -3,11 +3,11 @@
 
 #include <string>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/eval/field.hpp"
 
 using namespace psfc::eval;
-using psfc::cdb::InputError;
+using psfc::io::InputError;
 
 namespace {
 

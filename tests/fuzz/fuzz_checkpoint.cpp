@@ -3,7 +3,7 @@
 // tools::checkpoint_from_json, the totals over the finished stages' summaries, then, when the
 // checkpoint holds a swarm, pso::Swarm::from_state on the stage's problem and options (the
 // checkpoint's table as base), and the resumed swarm steps to its end. Expected rejections:
-// cdb::InputError from the loader, pso::StateError from from_state.
+// io::InputError from the loader, pso::StateError from from_state.
 //
 // The stage's fitness here is a cheap stand-in (the sum of the codes), not the rollouts of
 // StageObjective: from_state and step do not depend on what the fitness computes, and rollouts
@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace psfc;
   const eval::Experiment& e = *g_experiment;
   return fuzz::run_guarded([&] {
-    const nlohmann::json doc = cdb::parse_json_text(fuzz::as_text(data, size), "fuzz-checkpoint.json");
+    const nlohmann::json doc = io::parse_json_text(fuzz::as_text(data, size), "fuzz-checkpoint.json");
     const tools::Checkpoint checkpoint = tools::checkpoint_from_json(doc, "fuzz-checkpoint.json", e);
     // psfc_optimize.cpp reads these counters from every finished stage.
     std::size_t evaluations = 0, cache_hits = 0;

@@ -1,5 +1,5 @@
 // What every fuzz target treats as a finding. A loader may reject its input only with its
-// documented error type (psfc::cdb::InputError, for the checkpoint's swarm psfc::pso::StateError);
+// documented error type (psfc::io::InputError, for the checkpoint's swarm psfc::pso::StateError);
 // any other exception escaping it is a bug (a tool would print a message without the file and
 // JSON path, or exit with the wrong status), so it aborts and libFuzzer saves the input. Crashes,
 // hangs (-timeout) and sanitizer reports are findings by themselves.
@@ -12,7 +12,7 @@
 #include <exception>
 #include <string_view>
 
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 namespace psfc::fuzz {
 
@@ -30,7 +30,7 @@ template <class Body>
 int run_guarded(Body&& body) {
   try {
     body();
-  } catch (const cdb::InputError&) {
+  } catch (const io::InputError&) {
     // The documented rejection: a message with the file and JSON path.
   } catch (const std::exception& error) {
     finding(error.what());

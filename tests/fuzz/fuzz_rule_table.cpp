@@ -1,4 +1,4 @@
-// libFuzzer target: the rule-table loader (cdb::parse_json_text + cdb::rule_table_from_json, what
+// libFuzzer target: the rule-table loader (io::parse_json_text + cdb::rule_table_from_json, what
 // load_rule_table does after reading the file). A table the loader accepts must also pass
 // cdb::validate (the Controller's check), build a Controller, and survive a to_json round trip
 // unchanged but for from_file: a table that loads once loads again, with the same rules.
@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace psfc;
   return fuzz::run_guarded([&] {
-    const nlohmann::json doc = cdb::parse_json_text(fuzz::as_text(data, size), "fuzz-table.json");
+    const nlohmann::json doc = io::parse_json_text(fuzz::as_text(data, size), "fuzz-table.json");
     const cdb::RuleTable table = cdb::rule_table_from_json(doc, "fuzz-table.json");
     cdb::validate(table);  // std::invalid_argument here: the loader let a bad table through
     const cdb::Controller controller(table);
@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     cdb::RuleTable again;
     try {
       again = cdb::rule_table_from_json(cdb::to_json(table), "round-trip");
-    } catch (const cdb::InputError& error) {
+    } catch (const io::InputError& error) {
       fuzz::finding((std::string("an accepted table does not load again: ") + error.what()).c_str());
     }
     // to_json writes all eight bbcs (rule_table.hpp), so the reread table has every from_file

@@ -12,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace psfc;
   return fuzz::run_guarded([&] {
-    const nlohmann::json doc = cdb::parse_json_text(fuzz::as_text(data, size), "fuzz-field.json");
+    const nlohmann::json doc = io::parse_json_text(fuzz::as_text(data, size), "fuzz-field.json");
     eval::Field field = eval::field_from_json(doc, "fuzz-field.json");
     const eval::World world = eval::make_world(std::move(field));
     (void)world;

@@ -8,11 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "checkpoint.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/experiment.hpp"
 
 namespace cdb = psfc::cdb;
+namespace io = psfc::io;
 
 namespace {
 // The JSON path of the InputError `parse` throws; fails the test when it throws nothing or
@@ -21,7 +22,7 @@ template <class Parse>
 std::string input_error_path(Parse&& parse) {
   try {
     parse();
-  } catch (const cdb::InputError& error) {
+  } catch (const io::InputError& error) {
     CHECK(error.file() == "finding.json");
     return error.json_path();
   }
@@ -34,19 +35,19 @@ std::string input_error_path(Parse&& parse) {
 // parser rejects a number beyond the double range with out_of_range.406, not parse_error, and
 // it escaped every loader as a plain std::exception (the tools exited 1, naming no file).
 TEST_CASE("a number too large for a double is an InputError at its JSON path", "[fuzz][json]") {
-  CHECK(input_error_path([] { (void)cdb::parse_json_text("8E820", "finding.json"); }) == "");
-  CHECK(input_error_path([] { (void)cdb::parse_json_text(R"({"a": [1, -1e400]})", "finding.json"); }) == "/a/1");
-  CHECK(input_error_path([] { (void)cdb::parse_json_text(R"({"a": {"b~/": 2e999}})", "finding.json"); }) ==
+  CHECK(input_error_path([] { (void)io::parse_json_text("8E820", "finding.json"); }) == "");
+  CHECK(input_error_path([] { (void)io::parse_json_text(R"({"a": [1, -1e400]})", "finding.json"); }) == "/a/1");
+  CHECK(input_error_path([] { (void)io::parse_json_text(R"({"a": {"b~/": 2e999}})", "finding.json"); }) ==
         "/a/b~0~1");
   // The message says what was expected.
   try {
-    (void)cdb::parse_json_text(R"({"time_limit_s": 1e400})", "finding.json");
+    (void)io::parse_json_text(R"({"time_limit_s": 1e400})", "finding.json");
     FAIL("no InputError");
-  } catch (const cdb::InputError& error) {
+  } catch (const io::InputError& error) {
     CHECK(std::string(error.what()).find("finding.json: /time_limit_s: expected a finite number") == 0);
   }
   // Large but finite numbers still load.
-  CHECK(cdb::parse_json_text("1e308", "finding.json").get<double>() == 1e308);
+  CHECK(io::parse_json_text("1e308", "finding.json").get<double>() == 1e308);
 }
 
 // fuzz-checkpoint, crash-485a401f (tests/fuzz/findings/checkpoint/fuzz-485a401f.json): a

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "checkpoint.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/experiment.hpp"
 #include "run_tool.hpp"
@@ -411,7 +411,7 @@ TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read",
     c["stages_done"] = stages_done;
     try {
       (void)psfc::tools::checkpoint_from_json(c, "cp.json", e);
-    } catch (const psfc::cdb::InputError& error) {
+    } catch (const psfc::io::InputError& error) {
       CHECK(error.file() == "cp.json");
       return error.json_path() + ": " + error.message();
     }

@@ -1,7 +1,7 @@
 // Issue 7, nothing lost: psfc-optimize killed with SIGKILL at random moments leaves every output
 // either the old complete file or the new complete one (outputs are replaced atomically), also
 // while it writes the checkpoint of a SIGINT. The only other files allowed are the atomic
-// writer's temporaries, "<output>.tmp.<pid>.<n>" (write_file_atomically in json_input.hpp).
+// writer's temporaries, "<output>.tmp.<pid>.<n>" (psfc::io::write_file_atomically, psfc/io/atomic_file.hpp).
 //
 // The kill delays come from a seeded generator and are spread over the whole run, final
 // writes included (up to 1.2 times the duration of an uninterrupted run, measured first).

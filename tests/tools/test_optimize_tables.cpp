@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/controller.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/field.hpp"
@@ -47,7 +47,7 @@ TEST_CASE("every committed rule table re-evaluates to the fitness recorded in it
   int tables = 0;
   for (const auto& entry : fs::directory_iterator(results)) {
     if (entry.path().extension() != ".json") continue;
-    const nlohmann::json doc = psfc::cdb::read_json_file(entry.path());
+    const nlohmann::json doc = psfc::io::read_json_file(entry.path());
     if (!doc.is_object() || doc.value("format", "") != "psfc-rule-table") continue;
     const auto& p = doc.at("provenance");
     if (p.value("tool", "") != "psfc-optimize") continue;

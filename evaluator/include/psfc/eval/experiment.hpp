@@ -137,7 +137,7 @@ struct Experiment {
 };
 
 /// Reads and validates an experiment, its stages, fields (each read and checked with
-/// load_field) and base table. Every fault is a psfc::cdb::InputError naming the file and
+/// load_field) and base table. Every fault is a psfc::io::InputError naming the file and
 /// JSON path; a fault inside a field, stage or base file is reported at the entry that names
 /// it, with that file and its own JSON path in the message ("in f.json: /start: ..."). A staged file's stages ignore their own "base", "threads" and "output".
 [[nodiscard]] Experiment load_experiment(const std::filesystem::path& path,

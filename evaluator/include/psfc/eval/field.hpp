@@ -40,7 +40,7 @@ struct Field {
   std::string file;                          ///< where it was read from ("" when built in code)
 };
 
-/// Reads and validates a field file. Every fault is a psfc::cdb::InputError naming the file and
+/// Reads and validates a field file. Every fault is a psfc::io::InputError naming the file and
 /// the JSON path: malformed JSON, unknown keys, wrong types, a polygon with fewer than 3 points,
 /// a zero-length segment, a start outside the field or with the body overlapping a wall or
 /// obstacle, a target outside the field or inside an obstacle, a time limit <= 0, a situation

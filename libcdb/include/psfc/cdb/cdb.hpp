@@ -10,7 +10,7 @@
 //   cdb::Command c = controller.command(p);        // hot path: (v [m/s], omega [rad/s])
 //   cdb::StepTrace t = controller.step(p);         // the same plus bbc, weights, commands
 //
-// Bad rule-table files throw cdb::InputError, whose what() is "FILE: JSON_PATH: message".
+// Bad rule-table files throw io::InputError, whose what() is "FILE: JSON_PATH: message".
 
 #include "psfc/cdb/bbc.hpp"
 #include "psfc/cdb/behaviours.hpp"
@@ -18,7 +18,7 @@
 #include "psfc/cdb/controller.hpp"
 #include "psfc/cdb/fll.hpp"
 #include "psfc/cdb/fusion.hpp"
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/memberships.hpp"
 #include "psfc/cdb/percept.hpp"
 #include "psfc/cdb/rule_codes.hpp"

@@ -1,10 +1,10 @@
 #pragma once
 // Strict JSON input: every fault names the file, the JSON pointer of the fault and what was
-// expected, and keys nobody asked about are errors (a typo must not be silently ignored).
-// Reused by the evaluator for fields and experiments.
+// expected, and keys nobody asked about are errors (a typo must not be silently ignored). The
+// reader of every file the toolkit takes.
 //
-//   nlohmann::json doc = psfc::cdb::read_json_file("field01.json");
-//   psfc::cdb::JsonObjectReader root(doc, "field01.json");
+//   nlohmann::json doc = psfc::io::read_json_file("field01.json");
+//   psfc::io::JsonObjectReader root(doc, "field01.json");
 //   std::string name = root.string("name");
 //   double limit = root.number_or("time_limit_s", 60.0, {.min = 0.0, .min_exclusive = true});
 //   auto start = root.numbers<3>("start");
@@ -24,23 +24,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace psfc::cdb {
+#include "psfc/io/input_error.hpp"
 
-// A fault in an input file. what() is "FILE: JSON_PATH: message"; the path is a JSON pointer
-// (RFC 6901, "/bbcs/0/codes/obs/2"), shown as "(root)" for the document itself. what() is one
-// line: control characters in any part (a key holding a newline) are shown escaped ("\n").
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, std::string json_path, std::string message);
-  const std::string& file() const noexcept { return file_; }            // as given to the reader
-  const std::string& json_path() const noexcept { return json_path_; }  // "" = whole document
-  const std::string& message() const noexcept { return message_; }      // what was wrong/expected
-
- private:
-  std::string file_;
-  std::string json_path_;
-  std::string message_;
-};
+namespace psfc::io {
 
 // Deepest nesting of arrays and objects the reader accepts (no project file needs more than 5).
 inline constexpr std::size_t kMaxJsonDepth = 64;
@@ -53,10 +39,6 @@ nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Parses JSON text with the same checks; `file` only names the source in errors.
 nlohmann::json parse_json_text(std::string_view text, const std::string& file);
-
-// Writes `contents` to a temporary file next to `path`, then renames it over `path`, so a
-// reader never sees a half-written file. Throws std::runtime_error naming the path on failure.
-void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
 // Appends one reference token to a JSON pointer, escaping '~' and '/' (RFC 6901).
 std::string json_pointer_append(const std::string& pointer, std::string_view token);
@@ -149,4 +131,4 @@ class JsonObjectReader {
   void mark(std::string_view key);
 };
 
-}  // namespace psfc::cdb
+}  // namespace psfc::io

@@ -1,4 +1,4 @@
-#include "psfc/cdb/json_input.hpp"
+#include "psfc/io/json_reader.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -16,7 +16,7 @@
 
 #include <unistd.h>
 
-namespace psfc::cdb {
+namespace psfc::io {
 
 namespace {
 
@@ -245,34 +245,6 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
   }
 }
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error(path.string() + ": cannot create the temporary file " +
-                               temp.string() + ": " + std::strerror(errno));
-    }
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error(path.string() + ": cannot write " + temp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error(path.string() + ": cannot rename the temporary file into place: " +
-                             ec.message());
-  }
-}
-
 double checked_number(const nlohmann::json& value, const std::string& file,
                       const std::string& pointer, const NumberLimits& limits) {
   if (!value.is_number()) {
@@ -442,4 +414,4 @@ void JsonObjectReader::finish() const {
   }
 }
 
-}  // namespace psfc::cdb
+}  // namespace psfc::io
