@@ -62,6 +62,8 @@ add_subdirectory(libio)
 add_subdirectory(libpso)
 add_subdirectory(libcdb)
 add_subdirectory(evaluator)
+add_subdirectory(librun)
+add_subdirectory(tools)
 
 if(PSFC_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -63,4 +63,13 @@ std::string describe_rule(Behaviour behaviour, const RuleCode& code) {
   return out + " THEN " + std::string(behaviour_name(behaviour));
 }
 
+std::vector<std::string> describe_bbc_rules(int bbc, const BbcRules& rules) {
+  std::vector<std::string> words;
+  for (int b = 0; b < kBehaviourCount; ++b) {
+    const auto behaviour = static_cast<Behaviour>(b);
+    if (is_active(bbc, behaviour)) words.push_back(describe_rule(behaviour, rules.codes[static_cast<std::size_t>(b)]));
+  }
+  return words;
+}
+
 }  // namespace psfc::cdb

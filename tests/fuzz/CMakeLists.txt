@@ -8,8 +8,8 @@ set(_psfc_fuzz_sources
   "rule-table|fuzz_rule_table.cpp|psfc::cdb"
   "field|fuzz_field.cpp|psfc::eval"
   "world|fuzz_world.cpp|psfc::eval"
-  "experiment|fuzz_experiment.cpp|psfc::experiment"
-  "checkpoint|fuzz_checkpoint.cpp|psfc::experiment")
+  "experiment|fuzz_experiment.cpp|psfc::run"
+  "checkpoint|fuzz_checkpoint.cpp|psfc::run")
 set(_psfc_replay_inputs_rule-table ${PROJECT_SOURCE_DIR}/results/ffcr.json ${PROJECT_SOURCE_DIR}/results/bbc7.json)
 set(_psfc_replay_inputs_field ${PROJECT_SOURCE_DIR}/experiments/fields)
 set(_psfc_replay_inputs_world ${PROJECT_SOURCE_DIR}/experiments/fields)
@@ -49,7 +49,7 @@ else()
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_executable(test-fuzz-findings test_fuzz_findings.cpp)
-  target_link_libraries(test-fuzz-findings PRIVATE psfc::experiment Catch2::Catch2WithMain)
+  target_link_libraries(test-fuzz-findings PRIVATE psfc::run Catch2::Catch2WithMain)
   target_compile_definitions(test-fuzz-findings PRIVATE PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test-fuzz-findings TEST_PREFIX "fuzz findings: ")
 endif()

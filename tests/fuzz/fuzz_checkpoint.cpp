@@ -1,6 +1,6 @@
 // libFuzzer target: the checkpoint loader of psfc-optimize --resume, against the small experiment
-// tests/fuzz/checkpoint-experiment/staged.json (loaded once). For each input, as psfc_optimize.cpp does:
-// tools::checkpoint_from_json, the totals over the finished stages' summaries, then, when the
+// tests/fuzz/checkpoint-experiment/staged.json (loaded once). For each input, as a resumed
+// run::StagedRun does: run::checkpoint_from_json, the finished stages' summaries, then, when the
 // checkpoint holds a swarm, pso::Swarm::from_state on the stage's problem and options (the
 // checkpoint's table as base), and the resumed swarm steps to its end. Expected rejections:
 // io::InputError from the loader, pso::StateError from from_state.
@@ -12,40 +12,34 @@
 #include <cstdint>
 #include <optional>
 
-#include "checkpoint.hpp"
+#include "psfc/run/checkpoint.hpp"
+#include "psfc/run/stage_objective.hpp"
 #include "fuzz_guard.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/pso/pso.hpp"
 
 namespace {
-std::optional<psfc::eval::Experiment> g_experiment;
+std::optional<psfc::run::Experiment> g_experiment;
 }
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  g_experiment = psfc::eval::load_experiment(PSFC_SOURCE_DIR "/tests/fuzz/checkpoint-experiment/staged.json");
+  g_experiment = psfc::run::load_experiment(PSFC_SOURCE_DIR "/tests/fuzz/checkpoint-experiment/staged.json");
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace psfc;
-  const eval::Experiment& e = *g_experiment;
+  const run::Experiment& e = *g_experiment;
   return fuzz::run_guarded([&] {
     const nlohmann::json doc = io::parse_json_text(fuzz::as_text(data, size), "fuzz-checkpoint.json");
-    const tools::Checkpoint checkpoint = tools::checkpoint_from_json(doc, "fuzz-checkpoint.json", e);
-    // psfc_optimize.cpp reads these counters from every finished stage.
-    std::size_t evaluations = 0, cache_hits = 0;
-    for (const auto& s : checkpoint.stages_done) {
-      evaluations += s.at("evaluations").get<std::size_t>();
-      cache_hits += s.at("cache_hits").get<std::size_t>();
-    }
-    (void)evaluations;
-    (void)cache_hits;
+    const run::Checkpoint checkpoint = run::checkpoint_from_json(doc, "fuzz-checkpoint.json", e);
+    // A resumed run writes every finished stage's summary back into its provenance.
+    for (const run::StageSummary& s : checkpoint.stages_done) (void)run::to_json(s);
     if (checkpoint.swarm.is_null()) return;
-    const eval::Stage& stage = e.stages[checkpoint.stage];
-    pso::Problem problem = pso::Problem::integer(
-        static_cast<std::size_t>(cdb::particle_length(stage.bbc)), -1, 1,
-        [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) { f = x.rowwise().sum(); });
-    const pso::Options options = eval::swarm_options(stage, checkpoint.table);
+    const run::Stage& stage = e.stages[checkpoint.stage];
+    pso::Problem problem = run::stage_problem(
+        stage.bbc, [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) { f = x.rowwise().sum(); });
+    const pso::Options options = run::swarm_options(stage, checkpoint.table);
     try {
       pso::Swarm swarm = pso::Swarm::from_state(problem, options, checkpoint.swarm);
       while (!swarm.done()) swarm.step();

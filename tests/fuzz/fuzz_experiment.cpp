@@ -1,4 +1,4 @@
-// libFuzzer target: the experiment loader, eval::load_experiment, on a file path as the tools call
+// libFuzzer target: the experiment loader, run::load_experiment, on a file path as the tools call
 // it. An experiment names its fields, stages and base table by paths relative to itself, so
 // LLVMFuzzerInitialize copies the shipped experiments/ (with fields/) and the rule tables of
 // results/ into a fresh temporary folder, and each input is written there as
@@ -15,7 +15,7 @@
 #include <string>
 
 #include "fuzz_guard.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 
 namespace fs = std::filesystem;
 
@@ -61,9 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!out) fuzz::finding("cannot write the input file");
   }
   return fuzz::run_guarded([&] {
-    const eval::Experiment e = eval::load_experiment(g_input);
-    for (const eval::Stage& stage : e.stages) (void)eval::swarm_options(stage, e.base_table);
-    (void)eval::evaluation_fields(e);
-    if (!e.staged || e.evaluation) (void)eval::evaluation_weights(e);
+    const run::Experiment e = run::load_experiment(g_input);
+    for (const run::Stage& stage : e.stages) (void)run::swarm_options(stage, e.base_table);
+    (void)run::evaluation_fields(e);
+    if (!e.staged || e.evaluation) (void)run::evaluation_weights(e);
   });
 }

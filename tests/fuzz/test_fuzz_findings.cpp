@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "checkpoint.hpp"
+#include "psfc/run/checkpoint.hpp"
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 
 namespace cdb = psfc::cdb;
 namespace io = psfc::io;
@@ -54,9 +54,21 @@ TEST_CASE("a number too large for a double is an InputError at its JSON path", "
 // checkpoint of the second stage whose finished stage's summary lacked "evaluations" (renamed
 // by the mutator). checkpoint_from_json accepted it, and psfc-optimize's resume then failed
 // with json out_of_range.403 "key 'evaluations' not found" (exit 1, no file, no path).
+// A finished stage's summary as the run writes it, with its counters 12 and 3.
+nlohmann::json complete_summary() {
+  psfc::run::StageSummary s;
+  s.name = "s4";
+  s.file = "s4.json";
+  s.bbc = 4;
+  s.evaluations = 12;
+  s.cache_hits = 3;
+  s.stop_reason = psfc::pso::StopReason::max_iterations;
+  return psfc::run::to_json(s);
+}
+
 TEST_CASE("a checkpoint's finished-stage summaries must carry their counters", "[fuzz][checkpoint]") {
-  const psfc::eval::Experiment e =
-      psfc::eval::load_experiment(PSFC_SOURCE_DIR "/tests/fuzz/checkpoint-experiment/staged.json");
+  const psfc::run::Experiment e =
+      psfc::run::load_experiment(PSFC_SOURCE_DIR "/tests/fuzz/checkpoint-experiment/staged.json");
   REQUIRE(e.stages.size() == 2);
   nlohmann::json good = {{"format", "psfc-checkpoint"},
                          {"version", 1},
@@ -65,15 +77,15 @@ TEST_CASE("a checkpoint's finished-stage summaries must carry their counters", "
                          {"stage", 1},
                          {"swarm", nullptr},
                          {"table", cdb::to_json(e.base_table)},
-                         {"stages_done", nlohmann::json::array({nlohmann::json{{"evaluations", 12}, {"cache_hits", 3}}})},
+                         {"stages_done", nlohmann::json::array({complete_summary()})},
                          {"log", "stage,bbc\n"},
                          {"elapsed_s", 0.25}};
-  REQUIRE(psfc::tools::checkpoint_from_json(good, "finding.json", e).stages_done.size() == 1);
+  REQUIRE(psfc::run::checkpoint_from_json(good, "finding.json", e).stages_done.size() == 1);
 
   const auto path_of = [&](const nlohmann::json& summary) {
     nlohmann::json bad = good;
     bad["stages_done"][0] = summary;
-    return input_error_path([&] { (void)psfc::tools::checkpoint_from_json(bad, "finding.json", e); });
+    return input_error_path([&] { (void)psfc::run::checkpoint_from_json(bad, "finding.json", e); });
   };
   CHECK(path_of({{"codesations", 12}, {"cache_hits", 3}}) == "/stages_done/0");  // missing: at the object, as JsonObjectReader does
   CHECK(path_of({{"evaluations", 12}}) == "/stages_done/0");

@@ -18,10 +18,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "checkpoint.hpp"
+#include "psfc/run/checkpoint.hpp"
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
+#include "psfc/run/stage_summary.hpp"
+#include "psfc/run/checkpoint.hpp"
 #include "run_tool.hpp"
 
 namespace fs = std::filesystem;
@@ -402,7 +404,7 @@ TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read",
                                      R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"size": 4, "iterations": 2}})");
   write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged", "stages": ["stage.json", "stage.json"],
       "output": {"table": "t.json", "log": "l.csv"}})");
-  const psfc::eval::Experiment e = psfc::eval::load_experiment(dir / "staged.json");
+  const psfc::run::Experiment e = psfc::run::load_experiment(dir / "staged.json");
   REQUIRE(e.stages.size() == 2);
   nlohmann::json c = {{"format", "psfc-checkpoint"}, {"version", 1},  {"experiment", "staged.json"},
                       {"experiment_hash", e.hash},   {"stage", 1},     {"swarm", nullptr},
@@ -410,17 +412,34 @@ TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read",
   auto fault = [&](const nlohmann::json& stages_done) -> std::string {
     c["stages_done"] = stages_done;
     try {
-      (void)psfc::tools::checkpoint_from_json(c, "cp.json", e);
+      (void)psfc::run::checkpoint_from_json(c, "cp.json", e);
     } catch (const psfc::io::InputError& error) {
       CHECK(error.file() == "cp.json");
       return error.json_path() + ": " + error.message();
     }
     return "accepted";
   };
-  CHECK(fault(nlohmann::json::array({{{"evaluations", 8}, {"cache_hits", 0}}})) == "accepted");
-  CHECK(fault(nlohmann::json::array({{{"cache_hits", 0}}})) == "/stages_done/0: missing required key \"evaluations\"");
-  CHECK(fault(nlohmann::json::array({{{"evaluations", -3}, {"cache_hits", 0}}})).rfind("/stages_done/0/evaluations: ", 0) == 0);
-  CHECK(fault(nlohmann::json::array({{{"evaluations", 8}, {"cache_hits", "none"}}})).rfind("/stages_done/0/cache_hits: ", 0) == 0);
+  // A summary as a finished stage writes it; every member is read back (the summaries are typed).
+  psfc::run::StageSummary summary;
+  summary.name = "s";
+  summary.file = "stage.json";
+  summary.bbc = 7;
+  summary.evaluations = 8;
+  summary.stop_reason = psfc::pso::StopReason::max_iterations;
+  const nlohmann::json good = psfc::run::to_json(summary);
+  auto with = [&](const std::string& key, const nlohmann::json& value) {
+    nlohmann::json s = good;
+    if (value.is_discarded()) s.erase(key);
+    else s[key] = value;
+    return nlohmann::json::array({s});
+  };
+  const nlohmann::json erased = nlohmann::json::value_t::discarded;
+  CHECK(fault(nlohmann::json::array({good})) == "accepted");
+  CHECK(fault(with("evaluations", erased)) == "/stages_done/0: missing required key \"evaluations\"");
+  CHECK(fault(with("evaluations", -3)).rfind("/stages_done/0/evaluations: ", 0) == 0);
+  CHECK(fault(with("cache_hits", "none")).rfind("/stages_done/0/cache_hits: ", 0) == 0);
+  CHECK(fault(with("stop_reason", "bored")).rfind("/stages_done/0/stop_reason: ", 0) == 0);
+  CHECK(fault(with("surprise", 1)).rfind("/stages_done/0/surprise: unknown key", 0) == 0);
   CHECK(fault(nlohmann::json::array({7})).rfind("/stages_done/0: ", 0) == 0);
   CHECK(fault(nlohmann::json::array()).rfind("/stages_done: ", 0) == 0);
 }

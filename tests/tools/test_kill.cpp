@@ -54,24 +54,19 @@ void write_experiment(const fs::path& dir) {
                  "seed": 3, "output": {"table": "unused.json", "log": "unused.csv"}})");
 }
 
-// Starts psfc-optimize with `arguments` (and `environment` entries added), output to /dev/null.
-pid_t start(const std::vector<std::string>& arguments, const std::vector<std::string>& environment = {}) {
+// Starts psfc-optimize with `arguments`, output to /dev/null.
+pid_t start(const std::vector<std::string>& arguments) {
   std::vector<std::string> args = {PSFC_OPTIMIZE_EXE};
   args.insert(args.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  std::vector<std::string> env_strings(environment);
-  for (char** e = environ; *e != nullptr; ++e) env_strings.emplace_back(*e);
-  std::vector<char*> envp;
-  for (auto& e : env_strings) envp.push_back(e.data());
-  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+  const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   REQUIRE(rc == 0);
   return pid;
@@ -84,10 +79,9 @@ int wait_for(pid_t pid) {
 }
 
 // Runs to the end; returns its duration (to spread the kills over, not to assert).
-double run_complete(const std::vector<std::string>& arguments, const std::vector<std::string>& environment,
-                    int expected_exit) {
+double run_complete(const std::vector<std::string>& arguments, int expected_exit) {
   const Clock::time_point t0 = Clock::now();
-  const int status = wait_for(start(arguments, environment));
+  const int status = wait_for(start(arguments));
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == expected_exit);
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -161,9 +155,9 @@ TEST_CASE("SIGKILL at random moments leaves every output old-complete or new-com
   const std::string experiment = (dir / "experiment.json").string();
   // The old complete outputs (another seed) and the new complete ones (an uninterrupted run).
   (void)run_complete({experiment, "-q", "--threads", "1", "--seed", "99", "--output", (dir / "old" / "table.json").string(),
-                      "--log", (dir / "old" / "log.csv").string()}, {}, 0);
+                      "--log", (dir / "old" / "log.csv").string()}, 0);
   const double run_s = run_complete({experiment, "-q", "--threads", "1", "--output", (dir / "new" / "table.json").string(),
-                                     "--log", (dir / "new" / "log.csv").string()}, {}, 0);
+                                     "--log", (dir / "new" / "log.csv").string()}, 0);
   const std::string old_table = slurp(dir / "old" / "table.json"), old_log = slurp(dir / "old" / "log.csv");
   const std::string new_table = slurp(dir / "new" / "table.json"), new_log = slurp(dir / "new" / "log.csv");
   REQUIRE(old_table != new_table);
@@ -210,7 +204,7 @@ TEST_CASE("SIGKILL while a SIGINT checkpoint is written leaves the old or the ne
   const std::string experiment = (dir / "experiment.json").string();
   const fs::path out = dir / "out";
   const fs::path checkpoint = out / "table.json.checkpoint.json";
-  const std::vector<std::string> interrupt = {"PSFC_TEST_INTERRUPT_AFTER=90"};
+  const std::vector<std::string> interrupt = {"--stop-after", "90"};
   auto arguments = [&](const std::vector<std::string>& extra) {
     std::vector<std::string> a = {experiment, "-q", "--threads", "1", "--output", (out / "table.json").string(), "--log",
                                   (out / "log.csv").string()};
@@ -219,10 +213,14 @@ TEST_CASE("SIGKILL while a SIGINT checkpoint is written leaves the old or the ne
   };
   // The old checkpoint (another seed) and the new one (the same run, not killed).
   fs::create_directories(out);
-  (void)run_complete(arguments({"--seed", "99"}), interrupt, 130);
+  auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  (void)run_complete(arguments(with({"--seed", "99"}, interrupt)), 130);
   const std::string old_checkpoint = slurp(checkpoint);
   fs::remove(checkpoint);
-  const double run_s = run_complete(arguments({}), interrupt, 130);
+  const double run_s = run_complete(arguments(interrupt), 130);
   const std::string new_text = slurp(checkpoint);
   REQUIRE(parses(old_checkpoint));
   REQUIRE(parses(new_text));
@@ -238,7 +236,7 @@ TEST_CASE("SIGKILL while a SIGINT checkpoint is written leaves the old or the ne
     reset(out, {{checkpoint, old_checkpoint}});
     const double delay = delay_s(random);
     INFO("kill " << k << " after " << delay << " s (an interrupted run took " << run_s << " s)");
-    const pid_t pid = start(arguments({}), interrupt);
+    const pid_t pid = start(arguments(interrupt));
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     kill(pid, SIGKILL);
     const int status = wait_for(pid);
@@ -295,7 +293,7 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
   write_experiment(dir);
   const std::string experiment = (dir / "experiment.json").string();
   const fs::path out = dir / "out";
-  const std::vector<std::string> interrupt = {"PSFC_TEST_INTERRUPT_AFTER=20"};
+  const std::vector<std::string> interrupt = {"--stop-after", "20"};
   auto arguments = [&](const fs::path& to, const std::vector<std::string>& extra) {
     std::vector<std::string> a = {experiment, "-q", "--threads", "1", "--output", (to / "table.json").string(), "--log",
                                   (to / "log.csv").string()};
@@ -303,10 +301,10 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
     return a;
   };
   // Old complete files (another seed) and the new complete ones (uninterrupted runs).
-  (void)run_complete(arguments(dir / "old", {"--seed", "99"}), {}, 0);
-  (void)run_complete(arguments(dir / "old", {"--seed", "99"}), interrupt, 130);
-  (void)run_complete(arguments(dir / "new", {}), {}, 0);
-  (void)run_complete(arguments(dir / "new", {}), interrupt, 130);
+  (void)run_complete(arguments(dir / "old", {"--seed", "99"}), 0);
+  (void)run_complete(arguments(dir / "old", {"--seed", "99", "--stop-after", "20"}), 130);
+  (void)run_complete(arguments(dir / "new", {}), 0);
+  (void)run_complete(arguments(dir / "new", interrupt), 130);
   const std::vector<std::string> names = {"table.json", "log.csv", "table.json.checkpoint.json"};
   std::map<std::string, std::string> old_text, new_text;
   for (const auto& n : names) {
@@ -333,7 +331,7 @@ TEST_CASE("SIGKILL in the middle of an atomic write (its temporary file exists) 
       const int inotify = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
       REQUIRE(inotify >= 0);
       REQUIRE(inotify_add_watch(inotify, out.c_str(), IN_CREATE) >= 0);
-      const pid_t pid = start(arguments(out, {}), checkpoint ? interrupt : std::vector<std::string>{});
+      const pid_t pid = start(arguments(out, checkpoint ? interrupt : std::vector<std::string>{}));
       const bool killed = kill_at_first_temporary(pid, inotify);
       close(inotify);
       if (killed) (void)wait_for(pid);

@@ -2,7 +2,10 @@
 // resume, bad input, command-line misuse.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <thread>
 #include <memory>
 #include <sstream>
 #include <algorithm>
@@ -15,7 +18,7 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/field.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 #include "run_tool.hpp"
 
 namespace fs = std::filesystem;
@@ -130,23 +133,45 @@ TEST_CASE("the same seed gives the same table and log with 1 and 2 threads") {
   CHECK(slurp(dir / "l1.csv") != slurp(dir / "l3.csv"));
 }
 
-TEST_CASE("SIGINT or SIGTERM writes a checkpoint and resuming ends with the same bytes as an uninterrupted run") {
+TEST_CASE("stopping after N iterations (--stop-after) writes a checkpoint and resuming ends with the same bytes as an uninterrupted run") {
   const fs::path dir = fresh_dir("optimize-resume");
   write_text(dir / "tiny.json", tiny_experiment(10));
   REQUIRE(run_tool(optimize(dir, "tiny.json -q --output full.json --log full.csv"), "", dir).status == 0);
 
-  for (const std::string signal : {"INT", "TERM"}) {
-    INFO("SIG" << signal);
+  const auto stopped = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv --stop-after 4"), "", dir);
+  INFO(stopped.err);
+  CHECK(stopped.status == 130);
+  CHECK(stopped.err.find("--resume") != std::string::npos);
+  REQUIRE(fs::exists(dir / "part.json.checkpoint.json"));
+  CHECK_FALSE(fs::exists(dir / "part.json"));
+  CHECK_FALSE(fs::exists(dir / "part.csv"));
+  const auto resumed = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
+  CHECK(slurp(dir / "part.json") == slurp(dir / "full.json"));
+}
+
+TEST_CASE("a real SIGINT or SIGTERM mid-run writes a checkpoint that resumes to the same bytes") {
+  // Wherever the signal lands, the resumed run must end as the uninterrupted one: the moment is
+  // not chosen, only that it comes once the run has started (its first line is out).
+  const fs::path dir = fresh_dir("optimize-signal");
+  write_text(dir / "long.json", tiny_experiment(400));
+  REQUIRE(run_tool(optimize(dir, "long.json -q --output full.json --log full.csv"), "", dir).status == 0);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    INFO("signal " << signal);
     fs::remove(dir / "part.json.checkpoint.json");
-    const auto stopped = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv"), "", dir,
-                                  "PSFC_TEST_INTERRUPT_AFTER=4 PSFC_TEST_INTERRUPT_SIGNAL=" + signal + " ");
-    INFO(stopped.err);
-    CHECK(stopped.status == (signal == "INT" ? 130 : 143));
-    CHECK(stopped.err.find("--resume") != std::string::npos);
+    psfc::test::Spawned child = psfc::test::spawn_tool(PSFC_OPTIMIZE_EXE, {"long.json", "--output", "part.json", "--log", "part.csv"}, dir);
+    const std::string banner = child.read_line();
+    REQUIRE(banner.rfind("psfc-optimize: ", 0) == 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kill(child.pid, signal);
+    const int status = child.wait();
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == (signal == SIGINT ? 130 : 143));
     REQUIRE(fs::exists(dir / "part.json.checkpoint.json"));
     CHECK_FALSE(fs::exists(dir / "part.json"));
-    CHECK_FALSE(fs::exists(dir / "part.csv"));
-    const auto resumed = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
+    const auto resumed = run_tool(optimize(dir, "long.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
     INFO(resumed.err);
     REQUIRE(resumed.status == 0);
     CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
@@ -173,8 +198,9 @@ TEST_CASE("a staged experiment resumes mid-stage and between stages to the same 
   for (const int after : {2, 4, 6}) {  // in stage 1, at its end, in stage 2
     INFO("interrupted after " << after << " iterations");
     const std::string part = "part" + std::to_string(after);
-    const auto stopped = run_tool(optimize(dir, "staged.json -q --output " + part + ".json --log " + part + ".csv"), "",
-                                  dir, "PSFC_TEST_INTERRUPT_AFTER=" + std::to_string(after) + " ");
+    const auto stopped = run_tool(optimize(dir, "staged.json -q --output " + part + ".json --log " + part +
+                                                    ".csv --stop-after " + std::to_string(after)),
+                                  "", dir);
     CHECK(stopped.status == 130);
     const auto resumed = run_tool(optimize(dir, "staged.json -q --output " + part + ".json --log " + part +
                                                     ".csv --resume " + part + ".json.checkpoint.json"),
@@ -189,7 +215,7 @@ TEST_CASE("a staged experiment resumes mid-stage and between stages to the same 
 TEST_CASE("a checkpoint of another experiment or seed is refused") {
   const fs::path dir = fresh_dir("optimize-mismatch");
   write_text(dir / "tiny.json", tiny_experiment());
-  const auto stopped = run_tool(optimize(dir, "tiny.json -q"), "", dir, "PSFC_TEST_INTERRUPT_AFTER=2 ");
+  const auto stopped = run_tool(optimize(dir, "tiny.json -q --stop-after 2"), "", dir);
   REQUIRE(stopped.status == 130);
   const auto other = run_tool(optimize(dir, "tiny.json -q --seed 5 --resume tiny-table.json.checkpoint.json"), "", dir);
   CHECK(other.status == 2);
@@ -206,7 +232,7 @@ TEST_CASE("a checkpoint is refused once the experiment file or one of its fields
       "fields": ["f.json"], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 6, "iterations": 6},
       "seed": 4, "output": {"table": "t.json", "log": "l.csv"}})";
   write_text(dir / "e.json", experiment);
-  REQUIRE(run_tool(optimize(dir, "e.json -q"), "", dir, "PSFC_TEST_INTERRUPT_AFTER=2 ").status == 130);
+  REQUIRE(run_tool(optimize(dir, "e.json -q --stop-after 2"), "", dir).status == 130);
   REQUIRE(fs::exists(dir / "t.json.checkpoint.json"));
   const std::string field_text = slurp(dir / "f.json");
   auto changed_field = nlohmann::json::parse(field_text);
@@ -299,20 +325,20 @@ TEST_CASE("the experiment hash covers the fields' contents and the seed but not 
   const std::string text = R"({"format": "psfc-experiment", "version": 1, "name": "h", "bbc": 3, "fields": ["f.json"],
       "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "output": {"table": "t.json", "log": "l.csv"}})";
   write_text(dir / "a.json", text);
-  const std::string a = psfc::eval::load_experiment(dir / "a.json").hash;
+  const std::string a = psfc::run::load_experiment(dir / "a.json").hash;
   // The same content laid out differently, with another thread count: the same hash.
   const auto reformatted = nlohmann::json::parse(text);
   auto with_threads = reformatted;
   with_threads["threads"] = 1;
   write_text(dir / "b.json", with_threads.dump(4));
-  CHECK(psfc::eval::load_experiment(dir / "b.json").hash == a);
+  CHECK(psfc::run::load_experiment(dir / "b.json").hash == a);
   // Another seed: another hash, also through the override.
-  CHECK(psfc::eval::load_experiment(dir / "a.json", {.seed = 5, .threads = {}}).hash != a);
+  CHECK(psfc::run::load_experiment(dir / "a.json", {.seed = 5, .threads = {}}).hash != a);
   // A field moved by a centimetre: another hash, though the experiment file is unchanged.
   auto field_json = nlohmann::json::parse(slurp(dir / "f.json"));
   field_json["targets"][0][0] = field_json["targets"][0][0].get<double>() + 0.01;
   write_text(dir / "f.json", field_json.dump(2));
-  CHECK(psfc::eval::load_experiment(dir / "a.json").hash != a);
+  CHECK(psfc::run::load_experiment(dir / "a.json").hash != a);
 }
 
 namespace {
@@ -330,15 +356,15 @@ TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm option
   write_text(dir / "plain.json", experiment_with_swarm(""));
   write_text(dir / "off.json", experiment_with_swarm(R"(, "mutation_probability": 0, "mutation_centre": "position")"));
   write_text(dir / "on.json", experiment_with_swarm(R"(, "mutation_probability": 0.05, "mutation_centre": "personal_best")"));
-  const auto plain = psfc::eval::load_experiment(dir / "plain.json");
-  const auto off = psfc::eval::load_experiment(dir / "off.json");
-  const auto on = psfc::eval::load_experiment(dir / "on.json");
+  const auto plain = psfc::run::load_experiment(dir / "plain.json");
+  const auto off = psfc::run::load_experiment(dir / "off.json");
+  const auto on = psfc::run::load_experiment(dir / "on.json");
   // Written out at their defaults the keys change nothing, so the committed results keep their
   // hashes; set, they are part of it.
   CHECK(off.hash == plain.hash);
   CHECK(on.hash != plain.hash);
-  const auto plain_options = psfc::eval::swarm_options(plain.stages.at(0), plain.base_table);
-  const auto on_options = psfc::eval::swarm_options(on.stages.at(0), on.base_table);
+  const auto plain_options = psfc::run::swarm_options(plain.stages.at(0), plain.base_table);
+  const auto on_options = psfc::run::swarm_options(on.stages.at(0), on.base_table);
   CHECK(plain_options.mutation_probability == 0.0);
   CHECK(plain_options.mutation_centre == psfc::pso::MutationCentre::position);
   CHECK(on_options.mutation_probability == 0.05);
@@ -351,13 +377,13 @@ TEST_CASE("swarm.local_search_stall reaches the swarm options; 0 keeps the hash"
   write_text(dir / "plain.json", experiment_with_swarm(""));
   write_text(dir / "off.json", experiment_with_swarm(R"(, "local_search_stall": 0)"));
   write_text(dir / "on.json", experiment_with_swarm(R"(, "local_search_stall": 3)"));
-  const auto plain = psfc::eval::load_experiment(dir / "plain.json");
-  const auto off = psfc::eval::load_experiment(dir / "off.json");
-  const auto on = psfc::eval::load_experiment(dir / "on.json");
+  const auto plain = psfc::run::load_experiment(dir / "plain.json");
+  const auto off = psfc::run::load_experiment(dir / "off.json");
+  const auto on = psfc::run::load_experiment(dir / "on.json");
   CHECK(off.hash == plain.hash);
   CHECK(on.hash != plain.hash);
-  CHECK(psfc::eval::swarm_options(plain.stages.at(0), plain.base_table).local_search_stall == 0);
-  CHECK(psfc::eval::swarm_options(on.stages.at(0), on.base_table).local_search_stall == 3);
+  CHECK(psfc::run::swarm_options(plain.stages.at(0), plain.base_table).local_search_stall == 0);
+  CHECK(psfc::run::swarm_options(on.stages.at(0), on.base_table).local_search_stall == 3);
   write_text(dir / "bad.json", experiment_with_swarm(R"(, "local_search_stall": -1)"));
-  CHECK_THROWS_WITH(psfc::eval::load_experiment(dir / "bad.json"), Catch::Contains("/swarm/local_search_stall"));
+  CHECK_THROWS_WITH(psfc::run::load_experiment(dir / "bad.json"), Catch::Contains("/swarm/local_search_stall"));
 }

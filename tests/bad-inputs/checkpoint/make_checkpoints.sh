@@ -2,9 +2,9 @@
 # Regenerates the checkpoint cases of the bad-input corpus (run it when the checkpoint, swarm
 # state, experiment hash or SFCR change, then commit the files):
 #
-#   tests/bad-inputs/checkpoint/make_checkpoints.sh build/evaluator/tools/psfc-optimize
+#   tests/bad-inputs/checkpoint/make_checkpoints.sh build/bin/psfc-optimize
 #
-# 1. good/checkpoint.json: psfc-optimize interrupted (PSFC_TEST_INTERRUPT_AFTER=3, SIGINT) on
+# 1. good/checkpoint.json: psfc-optimize stopped after 3 iterations (--stop-after 3) on
 #    good/experiment.json, a small bbc7 experiment on a copy of field04 (good/field.json, so
 #    that edits of the shipped fields do not change the experiment's hash).
 # 2. Each case <name>.json: a copy of it with one fault; <name>.expect: the JSON path the
@@ -16,7 +16,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$here"
 status=0
-PSFC_TEST_INTERRUPT_AFTER=3 "$exe" good/experiment.json --quiet --output "$tmp/table.json" --log "$tmp/log.csv" 2>/dev/null || status=$?
+"$exe" good/experiment.json --quiet --stop-after 3 --output "$tmp/table.json" --log "$tmp/log.csv" 2>/dev/null || status=$?
 [ "$status" = 130 ] || { echo "psfc-optimize did not stop with a checkpoint (status $status)" >&2; exit 1; }
 cp "$tmp/table.json.checkpoint.json" good/checkpoint.json
 find . -maxdepth 1 \( -name "*.json" -o -name "*.expect" \) ! -name "fuzz-*" -delete  # the fuzzers' finds stay

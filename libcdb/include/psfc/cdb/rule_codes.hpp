@@ -36,6 +36,8 @@ std::vector<int> particle_from_bbc_rules(int bbc, const BbcRules& rules);
 // A person's reading of a rule: "IF d_front NEAR AND NOT d_goal NEAR THEN obs";
 // an all-zero code reads "NEVER obs (all codes 0: weight 0)".
 std::string describe_rule(Behaviour behaviour, const RuleCode& code);
+// The rules of a bbc's active behaviours in words, in the order obs, lwall, rwall, goal.
+std::vector<std::string> describe_bbc_rules(int bbc, const BbcRules& rules);
 
 // SPEC §4.3 (paper eq. 4): BW = T over j with r_j != 0 of (mu_j if r_j = 1, else 1 - mu_j);
 // an all-zero code gives 0.

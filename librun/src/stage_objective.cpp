@@ -1,11 +1,11 @@
-#include "stage_objective.hpp"
+#include "psfc/run/stage_objective.hpp"
 
 #include <algorithm>
 
 #include "psfc/cdb/controller.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 
-namespace psfc::tools {
+namespace psfc::run {
 
 WorldPtr WorldCache::get(const std::filesystem::path& file) {
   const std::string key = file.lexically_normal().string();
@@ -23,12 +23,16 @@ std::vector<WorldPtr> WorldCache::get(const std::vector<std::filesystem::path>& 
   return out;
 }
 
-eval::BatchOptions batch_options(const eval::Stage& stage, int threads) {
+eval::BatchOptions batch_options(const Stage& stage, int threads) {
   eval::BatchOptions o;
   o.threads = threads;
   o.rollout.noise.std_m = stage.sonar_noise_std_m;
   o.rollout.noise.seed = stage.seed;
   return o;
+}
+
+pso::Problem stage_problem(int bbc, pso::BatchFitness fitness) {
+  return pso::Problem::integer(static_cast<std::size_t>(cdb::particle_length(bbc)), -1, 1, std::move(fitness));
 }
 
 namespace {
@@ -51,7 +55,7 @@ std::vector<std::size_t> visited(const std::vector<eval::FieldScore>& base_score
 
 }  // namespace
 
-StageObjective::StageObjective(const eval::Stage& stage, const cdb::RuleTable& base,
+StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
                                const std::vector<WorldPtr>& training,
                                const std::vector<WorldPtr>& protected_worlds,
                                const eval::Weights& protected_weights, int threads)
@@ -119,4 +123,4 @@ void StageObjective::operator()(const Eigen::Ref<const Eigen::MatrixXd>& positio
   }
 }
 
-}  // namespace psfc::tools
+}  // namespace psfc::run

@@ -1,5 +1,6 @@
-// What a tool says about itself in provenance and --version: its version and the git commit of
-// the sources it was built from (asked at run time, so a rebuilt tree reports its own commit).
+// What the toolkit says about itself in provenance and --version: its version and the git commit
+// of the sources it was built from (asked at run time, so a rebuilt tree reports its own commit;
+// "" for an installed copy whose sources are gone).
 #pragma once
 
 #include <cstdio>
@@ -12,8 +13,9 @@
 #define PSFC_SOURCE_DIR "."
 #endif
 
-namespace psfc::tools {
+namespace psfc::run {
 
+/// The project version, e.g. "0.1.0".
 inline std::string tool_version() { return PSFC_VERSION; }
 
 /// `git rev-parse HEAD` of the source tree, with "-dirty" when tracked files differ; "" when
@@ -36,4 +38,4 @@ inline std::string git_commit() {
   return commit;
 }
 
-}  // namespace psfc::tools
+}  // namespace psfc::run

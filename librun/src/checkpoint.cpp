@@ -1,12 +1,14 @@
-#include "checkpoint.hpp"
+#include "psfc/run/checkpoint.hpp"
 
 #include <Eigen/Core>
 
+#include "psfc/io/atomic_file.hpp"
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/pso/pso.hpp"
+#include "psfc/run/stage_objective.hpp"
 
-namespace psfc::tools {
+namespace psfc::run {
 
 namespace {
 
@@ -20,35 +22,21 @@ std::string without_path(const pso::StateError& e) {
 // The swarm state must fit the stage it continues; checked here, with the rest of the file,
 // so a bad one is refused before anything runs or is written (it used to surface only when
 // the stage started). The problem's fitness is never called: from_state only reads.
-void check_swarm_state(const nlohmann::json& state, const std::string& file, const eval::Experiment& e,
+void check_swarm_state(const nlohmann::json& state, const std::string& file, const Experiment& e,
                        const Checkpoint& c) {
-  const eval::Stage& stage = e.stages[c.stage];
-  const pso::Problem problem = pso::Problem::integer(
-      static_cast<std::size_t>(cdb::particle_length(stage.bbc)), -1, 1,
-      [](const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd> f) { f.setZero(); });
+  const Stage& stage = e.stages[c.stage];
+  const pso::Problem problem =
+      stage_problem(stage.bbc, [](const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd> f) { f.setZero(); });
   try {
-    (void)pso::Swarm::from_state(problem, eval::swarm_options(stage, c.table), state);
+    (void)pso::Swarm::from_state(problem, swarm_options(stage, c.table), state);
   } catch (const pso::StateError& error) {
     throw io::InputError(file, "/swarm" + error.path(), without_path(error));
   }
 }
 
-// One finished stage's summary: the counts the resumed run adds up must be there.
-void check_stage_done(const nlohmann::json& done, const std::string& file, const std::string& pointer) {
-  if (!done.is_object()) throw io::InputError(file, pointer, "expected a stage summary object, got " + io::json_type_name(done));
-  for (const char* key : {"evaluations", "cache_hits"}) {
-    const auto it = done.find(key);
-    if (it == done.end()) throw io::InputError(file, pointer, std::string("missing required key \"") + key + "\"");
-    if (!it->is_number_integer() || (!it->is_number_unsigned() && it->get<std::int64_t>() < 0)) {
-      throw io::InputError(file, io::json_pointer_append(pointer, std::string_view(key)),
-                            "expected a non-negative integer, got " + it->dump());
-    }
-  }
-}
-
 }  // namespace
 
-Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& file, const eval::Experiment& e) {
+Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& file, const Experiment& e) {
   io::JsonObjectReader r(doc, file);
   if (r.string("format") != kCheckpointFormat) r.fail("format", std::string("expected \"") + kCheckpointFormat + "\"");
   r.integer("version", kCheckpointVersion, kCheckpointVersion);
@@ -67,12 +55,12 @@ Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& fi
   } catch (const io::InputError& error) {  // the table's paths are relative to "/table"
     throw io::InputError(file, r.pointer("table") + error.json_path(), error.message());
   }
-  c.stages_done = r.value("stages_done");
-  if (!c.stages_done.is_array() || c.stages_done.size() != c.stage) {
+  const nlohmann::json& done = r.value("stages_done");
+  if (!done.is_array() || done.size() != c.stage) {
     r.fail("stages_done", "expected an array with one entry per finished stage");
   }
-  for (std::size_t i = 0; i < c.stages_done.size(); ++i) {
-    check_stage_done(c.stages_done[i], file, io::json_pointer_append(r.pointer("stages_done"), i));
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    c.stages_done.push_back(stage_summary_from_json(done[i], file, io::json_pointer_append(r.pointer("stages_done"), i)));
   }
   c.log = r.string("log");
   c.elapsed_s = r.number("elapsed_s", io::kNonNegative);
@@ -81,8 +69,28 @@ Checkpoint checkpoint_from_json(const nlohmann::json& doc, const std::string& fi
   return c;
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& path, const eval::Experiment& e) {
+Checkpoint read_checkpoint(const std::filesystem::path& path, const Experiment& e) {
   return checkpoint_from_json(io::read_json_file(path), path.string(), e);
 }
 
-}  // namespace psfc::tools
+nlohmann::json to_json(const Checkpoint& c, const Experiment& e) {
+  nlohmann::json done = nlohmann::json::array();
+  for (const StageSummary& s : c.stages_done) done.push_back(to_json(s));
+  return {{"format", kCheckpointFormat},
+          {"version", kCheckpointVersion},
+          {"experiment", e.file.string()},
+          {"experiment_hash", e.hash},
+          {"stage", c.stage},
+          {"swarm", c.swarm},
+          {"table", cdb::to_json(c.table)},
+          {"stages_done", done},
+          {"log", c.log},
+          {"elapsed_s", c.elapsed_s}};
+}
+
+void save_checkpoint(const Checkpoint& c, const Experiment& e, const std::filesystem::path& path) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  io::write_file_atomically(path, to_json(c, e).dump() + "\n");
+}
+
+}  // namespace psfc::run

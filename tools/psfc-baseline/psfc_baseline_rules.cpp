@@ -22,11 +22,11 @@
 
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 #include "psfc/pso/pso.hpp"
 #include "rule_search.hpp"
-#include "stage_objective.hpp"
-#include "tool_info.hpp"
+#include "psfc/run/stage_objective.hpp"
+#include "psfc/run/build_info.hpp"
 
 namespace psfc::baseline {
 namespace {
@@ -34,6 +34,7 @@ namespace {
 namespace cdb = psfc::cdb;
 namespace io = psfc::io;
 namespace eval = psfc::eval;
+namespace run = psfc::run;
 namespace pso = psfc::pso;
 namespace tools = psfc::tools;
 using Clock = std::chrono::steady_clock;
@@ -61,17 +62,11 @@ struct Optimum {
 };
 
 nlohmann::json rules_in_words(int bbc, const std::vector<int>& codes) {
-  const cdb::BbcRules rules = cdb::bbc_rules_from_particle(bbc, codes);
-  nlohmann::json words = nlohmann::json::array();
-  for (int b = 0; b < cdb::kBehaviourCount; ++b) {
-    const auto behaviour = static_cast<cdb::Behaviour>(b);
-    if (cdb::is_active(bbc, behaviour)) words.push_back(cdb::describe_rule(behaviour, rules.codes[static_cast<std::size_t>(b)]));
-  }
-  return words;
+  return cdb::describe_bbc_rules(bbc, cdb::bbc_rules_from_particle(bbc, codes));
 }
 
 // The optimum of a committed `rules --exhaustive --json` output, for this very experiment.
-Optimum read_optimum(const std::string& file, const eval::Experiment& e, std::size_t dimension) {
+Optimum read_optimum(const std::string& file, const run::Experiment& e, std::size_t dimension) {
   const nlohmann::json doc = io::read_json_file(file);
   const auto hash = doc.find("experiment_hash");
   if (!doc.is_object() || hash == doc.end() || !hash->is_string())
@@ -219,13 +214,13 @@ int run_rules(const RulesOptions& o) {
   const Clock::time_point started = Clock::now();
   const std::string date = utc_now();
   const nlohmann::json host = machine();
-  eval::ExperimentOverrides overrides;
+  run::ExperimentOverrides overrides;
   overrides.threads = o.threads;
-  const eval::Experiment e = eval::load_experiment(o.experiment, overrides);
+  const run::Experiment e = run::load_experiment(o.experiment, overrides);
   if (e.staged || e.stages.size() != 1)
     throw RulesMisuse("rules: " + e.file.string() + " is a staged experiment (" + std::to_string(e.stages.size()) +
                       " stages); give one of its single-bbc stage files, e.g. experiments/bbc7.json");
-  const eval::Stage& stage = e.stages.front();
+  const run::Stage& stage = e.stages.front();
   const auto n = static_cast<std::size_t>(cdb::particle_length(stage.bbc));
   const double space = std::pow(3.0, static_cast<double>(n));
   if (o.exhaustive && space > static_cast<double>(o.exhaustive_limit)) {
@@ -239,9 +234,9 @@ int run_rules(const RulesOptions& o) {
   if (!o.optimum_file.empty()) optimum = read_optimum(o.optimum_file, e, n);
 
   // The exact objective psfc-optimize minimises for this stage (no evaluation fields: single).
-  tools::WorldCache worlds;
-  const auto objective = std::make_shared<tools::StageObjective>(stage, e.base_table, worlds.get(stage.field_files),
-                                                                 std::vector<tools::WorldPtr>{}, eval::Weights{}, e.threads);
+  run::WorldCache worlds;
+  const auto objective = std::make_shared<run::StageObjective>(stage, e.base_table, worlds.get(stage.field_files),
+                                                                 std::vector<run::WorldPtr>{}, eval::Weights{}, e.threads);
   const pso::BatchFitness direct = [objective](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
     (*objective)(x, f);
   };
@@ -304,7 +299,7 @@ int run_rules(const RulesOptions& o) {
         } else if (nlopt_it != tools::nlopt_algorithms().end()) {
           r = tools::run_nlopt(nlopt_it->second, problem, seed);
         } else {
-          pso::Options options = eval::swarm_options(stage, e.base_table);  // the experiment's swarm
+          pso::Options options = run::swarm_options(stage, e.base_table);  // the experiment's swarm
           if (method == kPlainDefault) {
             options.local_search_stall = 0;
             options.mutation_probability = 0.0;
@@ -381,8 +376,8 @@ int run_rules(const RulesOptions& o) {
     out["memo_lookups"] = memo.looked_up();
     out["seconds"] = seconds;
     out["provenance"] = {{"tool", "psfc-baseline rules"},
-                         {"tool_version", tools::tool_version()},
-                         {"git_commit", tools::git_commit()},
+                         {"tool_version", run::tool_version()},
+                         {"git_commit", run::git_commit()},
                          {"command", o.command_line},
                          {"date", date},
                          {"threads", e.threads},

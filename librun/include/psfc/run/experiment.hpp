@@ -1,10 +1,10 @@
 // An experiment (SPEC §7): which bbc to optimise, on which fields, with which weights, base
 // table, swarm settings, seed and outputs; or a list of such stages run in turn on the table
 // built so far (experiments/all.json). psfc-optimize and psfc-eval read it with the strict
-// reader of libcdb: unknown keys are errors and every fault names the file and JSON path.
+// reader of libio: unknown keys are errors and every fault names the file and JSON path.
 //
-//   psfc::eval::Experiment e = psfc::eval::load_experiment("experiments/bbc7.json");
-//   for (const psfc::eval::Stage& s : e.stages) { /* s.bbc, s.field_files, s.weights, s.swarm */ }
+//   psfc::run::Experiment e = psfc::run::load_experiment("experiments/bbc7.json");
+//   for (const psfc::run::Stage& s : e.stages) { /* s.bbc, s.field_files, s.weights, s.swarm */ }
 //   e.hash;   // "sha256:…" of everything that affects the result, field contents included
 //
 // A single-bbc experiment file:
@@ -38,7 +38,9 @@
 #include "psfc/eval/fitness.hpp"
 #include "psfc/pso/options.hpp"
 
-namespace psfc::eval {
+namespace psfc::run {
+
+using eval::Weights;
 
 inline constexpr const char* kExperimentFormat = "psfc-experiment";
 inline constexpr int kExperimentVersion = 1;
@@ -156,4 +158,4 @@ struct Experiment {
 /// Hex SHA-256 of a byte string, "sha256:" prefixed (OpenSSL).
 [[nodiscard]] std::string content_hash(const std::string& bytes);
 
-}  // namespace psfc::eval
+}  // namespace psfc::run

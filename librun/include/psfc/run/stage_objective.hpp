@@ -1,5 +1,5 @@
 // The objective of one stage of an experiment: libpso's batch fitness for one bbc's codes,
-// built on psfc::eval::BatchEvaluator (tools-side, see experiment.hpp Protection):
+// built on psfc::eval::BatchEvaluator (see experiment.hpp Protection):
 //
 //   objective = Σ_training f + penalty · ( Σ_training max(0, f − f_base)
 //                                         + Σ_protected max(0, f_eval − f_eval,base) )
@@ -20,10 +20,11 @@
 
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
-#include "psfc/eval/experiment.hpp"
 #include "psfc/eval/field.hpp"
+#include "psfc/pso/problem.hpp"
+#include "psfc/run/experiment.hpp"
 
-namespace psfc::tools {
+namespace psfc::run {
 
 using WorldPtr = std::shared_ptr<const eval::World>;
 
@@ -38,12 +39,16 @@ class WorldCache {
 };
 
 /// Batch options of a stage: threads, sonar noise (seeded by the stage seed).
-eval::BatchOptions batch_options(const eval::Stage& stage, int threads);
+eval::BatchOptions batch_options(const Stage& stage, int threads);
+
+/// The search space of a stage: the bbc's particle, particle_length(bbc) codes in {-1, 0, 1}
+/// (SPEC §4.3), scored by `fitness`.
+pso::Problem stage_problem(int bbc, pso::BatchFitness fitness);
 
 class StageObjective {
  public:
   /// `protected_worlds` (may be empty) are judged with `protected_weights`.
-  StageObjective(const eval::Stage& stage, const cdb::RuleTable& base,
+  StageObjective(const Stage& stage, const cdb::RuleTable& base,
                  const std::vector<WorldPtr>& training, const std::vector<WorldPtr>& protected_worlds,
                  const eval::Weights& protected_weights, int threads);
 
@@ -71,4 +76,4 @@ class StageObjective {
   mutable Eigen::MatrixXd training_scratch_, protected_scratch_;
 };
 
-}  // namespace psfc::tools
+}  // namespace psfc::run

@@ -1,4 +1,4 @@
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 
 #include <openssl/evp.h>
 
@@ -11,8 +11,10 @@
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/field.hpp"
 
-namespace psfc::eval {
+namespace psfc::run {
 namespace {
+
+using eval::field_from_json;
 
 namespace fs = std::filesystem;
 using io::InputError;
@@ -359,4 +361,4 @@ Weights evaluation_weights(const Experiment& e) {
   throw std::invalid_argument(e.file.string() + ": a staged experiment without \"evaluation\" has no single set of weights; give --weights");
 }
 
-}  // namespace psfc::eval
+}  // namespace psfc::run

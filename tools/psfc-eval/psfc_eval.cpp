@@ -22,10 +22,10 @@
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
-#include "psfc/eval/experiment.hpp"
+#include "psfc/run/experiment.hpp"
 #include "psfc/eval/rollout.hpp"
-#include "stage_objective.hpp"
-#include "tool_info.hpp"
+#include "psfc/run/stage_objective.hpp"
+#include "psfc/run/build_info.hpp"
 
 namespace {
 
@@ -33,6 +33,7 @@ namespace fs = std::filesystem;
 namespace cdb = psfc::cdb;
 namespace io = psfc::io;
 namespace eval = psfc::eval;
+namespace run = psfc::run;
 namespace tools = psfc::tools;
 
 constexpr const char* kUsage =
@@ -61,29 +62,29 @@ cdb::RuleTable load_table(const std::string& name) {
   return cdb::load_rule_table(name);
 }
 
-int run(const Args& args) {
+int evaluate(const Args& args) {
   const cdb::RuleTable table = load_table(args.table);
-  std::optional<eval::Experiment> experiment;
-  if (!args.experiment.empty()) experiment = eval::load_experiment(args.experiment);
+  std::optional<run::Experiment> experiment;
+  if (!args.experiment.empty()) experiment = run::load_experiment(args.experiment);
 
   std::vector<fs::path> field_files(args.fields.begin(), args.fields.end());
-  if (field_files.empty() && experiment) field_files = eval::evaluation_fields(*experiment);
+  if (field_files.empty() && experiment) field_files = run::evaluation_fields(*experiment);
   if (field_files.empty()) throw CLI::ValidationError("no fields: give FIELD.json files or --experiment");
 
   eval::Weights weights;
   if (!args.weights.empty()) {
     weights = {args.weights[0], args.weights[1], args.weights[2], args.weights[3]};
   } else if (experiment) {
-    weights = eval::evaluation_weights(*experiment);
+    weights = run::evaluation_weights(*experiment);
   }
 
-  tools::WorldCache cache;
-  const std::vector<tools::WorldPtr> worlds = cache.get(field_files);
+  run::WorldCache cache;
+  const std::vector<run::WorldPtr> worlds = cache.get(field_files);
   const cdb::Controller controller(table);
   eval::BatchOptions options;
   options.threads = args.threads;
   if (experiment && experiment->stages.size() == 1) {
-    options = tools::batch_options(experiment->stages.front(), args.threads);
+    options = run::batch_options(experiment->stages.front(), args.threads);
   }
   const std::vector<eval::FieldScore> scores = eval::evaluate_table(worlds, controller, weights, options);
 
@@ -140,7 +141,7 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   CLI::App app{"psfc-eval: run a rule table on fields and report the fitness (eq. 5) and its terms"};
-  app.set_version_flag("--version", "psfc-eval " + tools::tool_version());
+  app.set_version_flag("--version", "psfc-eval " + run::tool_version());
   Args args;
   app.add_option("table", args.table, "rule table JSON, or \"sfcr\" for the single context rules")->required();
   app.add_option("fields", args.fields, "field JSON files (default: the experiment's)");
@@ -155,5 +156,5 @@ int main(int argc, char** argv) {
   app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")
       ->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;
-  return psfc::tools::run_tool("psfc-eval", kUsage, args.table, [&] { return run(args); });
+  return psfc::tools::run_tool("psfc-eval", kUsage, args.table, [&] { return evaluate(args); });
 }

@@ -1,0 +1,140 @@
+// The staged run in-process: a run stopped after any iteration and resumed from its checkpoint
+// (through its JSON text, as a file would carry it) ends with the same table and log bytes as
+// one that was never stopped; stop requests; typed stage summaries.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "psfc/cdb/rule_table.hpp"
+#include "psfc/run/checkpoint.hpp"
+#include "psfc/run/experiment.hpp"
+#include "psfc/run/staged_run.hpp"
+
+namespace fs = std::filesystem;
+using namespace psfc;
+
+namespace {
+
+const fs::path kFields = PSFC_FIELDS_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("psfc-run-" + name + "-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string stage_file(int bbc, const std::string& field, int iterations) {
+  return R"({"format": "psfc-experiment", "version": 1, "name": "s)" + std::to_string(bbc) + R"(", "bbc": )" +
+         std::to_string(bbc) + R"(, "fields": [")" + (kFields / field).string() +
+         R"("], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 6, "iterations": )" +
+         std::to_string(iterations) + R"(, "local_search_stall": 2, "mutation_probability": 0.1, "mutation_centre": "personal_best"},
+         "output": {"table": "unused.json", "log": "unused.csv"}})";
+}
+
+// Two stages (bbc4 on field07, then bbc7 on field04), judged on both fields.
+run::Experiment staged_experiment(const fs::path& dir) {
+  write_text(dir / "s4.json", stage_file(4, "field07.json", 5));
+  write_text(dir / "s7.json", stage_file(7, "field04.json", 6));
+  write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged",
+      "stages": ["s4.json", "s7.json"], "seed": 5,
+      "evaluation": {"fields": [")" + (kFields / "field04.json").string() + R"(", ")" + (kFields / "field07.json").string() +
+                                        R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}},
+      "output": {"table": ")" + (dir / "out" / "table.json").string() + R"(", "log": "log.csv"}})");
+  return run::load_experiment(dir / "staged.json");
+}
+
+// The table's bytes as save_rule_table writes them.
+std::string table_text(const cdb::RuleTable& t) { return cdb::rule_table_text(t); }
+
+}  // namespace
+
+TEST_CASE("a run stopped after any iteration and resumed from its checkpoint ends with the same bytes", "[run]") {
+  const fs::path dir = fresh_dir("resume");
+  const run::Experiment e = staged_experiment(dir);
+  run::StagedRun whole(e);
+  std::size_t iterations = 0;
+  while (!whole.done()) {
+    whole.step();
+    ++iterations;
+  }
+  CHECK(iterations == 11);
+  const std::string table = table_text(whole.result()), log = whole.log();
+
+  for (std::size_t after = 1; after < iterations; ++after) {  // mid-stage, at the stage's end, in stage 2
+    INFO("stopped after " << after << " iterations");
+    run::StagedRun first(e);
+    for (std::size_t k = 0; k < after; ++k) first.step();
+    REQUIRE_FALSE(first.done());
+    // Through the file form, as psfc-optimize --resume reads it.
+    const std::string text = run::to_json(first.checkpoint(), e).dump();
+    const run::Checkpoint checkpoint = run::checkpoint_from_json(nlohmann::json::parse(text), "cp.json", e);
+    CHECK(checkpoint.stage == (after < 5 ? 0u : 1u));
+    CHECK(checkpoint.swarm.is_null() == (after == 5));  // stage 1 just ended: stage 2 starts fresh
+    run::StagedRun resumed(e, checkpoint);
+    while (!resumed.done()) resumed.step();
+    CHECK(resumed.log() == log);
+    CHECK(table_text(resumed.result()) == table);
+  }
+}
+
+TEST_CASE("a stop request ends run() after the iteration in progress, and the run continues from there", "[run]") {
+  const fs::path dir = fresh_dir("stop");
+  const run::Experiment e = staged_experiment(dir);
+  run::StagedRun reference(e);
+  CHECK(reference.run());
+  run::StagedRun staged(e);
+  std::size_t seen = 0;
+  const bool done = staged.run([&](const run::StepReport& r) {
+    ++seen;
+    CHECK(r.iterations_done == seen);
+    CHECK(r.iterations_total == 11);
+    if (seen == 3) staged.request_stop();
+    return true;
+  });
+  CHECK_FALSE(done);
+  CHECK(seen == 3);
+  CHECK(staged.stop_requested());
+  CHECK_THROWS_AS(staged.result(), std::logic_error);
+  // An observer that returns false stops it too; stepping on reaches the same end.
+  run::StagedRun observed(e);
+  CHECK_FALSE(observed.run([](const run::StepReport& r) { return r.iterations_done < 7; }));
+  while (!observed.done()) observed.step();
+  CHECK(observed.log() == reference.log());
+  CHECK(table_text(observed.result()) == table_text(reference.result()));
+  CHECK_THROWS_AS(observed.step(), std::logic_error);
+  CHECK_THROWS_AS((void)observed.checkpoint(), std::logic_error);
+}
+
+TEST_CASE("stage summaries are typed and agree with the table and its provenance", "[run]") {
+  const fs::path dir = fresh_dir("summaries");
+  const run::Experiment e = staged_experiment(dir);
+  run::StagedRun staged(e);
+  REQUIRE(staged.run());
+  const auto& done = staged.stages_done();
+  REQUIRE(done.size() == 2);
+  CHECK(done[0].bbc == 4);
+  CHECK(done[1].bbc == 7);
+  CHECK(done[0].seed == 5);
+  CHECK(done[1].seed == 6);
+  CHECK(done[0].fields.size() == 1);
+  CHECK(done[0].fields[0].field == "field07");
+  CHECK(done[0].iterations == 5);
+  // The table holds each stage's codes; the provenance lists the summaries in their JSON form.
+  const cdb::RuleTable& table = staged.result();
+  CHECK(table.bbcs[4] == done[0].rules);
+  CHECK(table.bbcs[7] == done[1].rules);
+  CHECK(table.provenance["stages"][1] == run::to_json(done[1]));
+  CHECK(table.provenance["evaluations"] == done[0].evaluations + done[1].evaluations);
+  CHECK(staged.evaluations() == done[0].evaluations + done[1].evaluations);
+  // Paths are relative to the table's folder (out/), so a results folder can move.
+  CHECK(done[0].file == "../s4.json");
+  // The JSON form reads back to the same summary.
+  const run::StageSummary back = run::stage_summary_from_json(run::to_json(done[1]), "x.json", "/s");
+  CHECK(run::to_json(back) == run::to_json(done[1]));
+}

@@ -1,0 +1,4 @@
+# psfc-optimize EXPERIMENT.json: the main job, a front end over psfc::run's staged run.
+add_executable(psfc-optimize psfc_optimize.cpp)
+target_link_libraries(psfc-optimize PRIVATE psfc::run psfc::tool_common)
+install(TARGETS psfc-optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
