@@ -86,6 +86,7 @@ include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
 find_dependency(OpenMP COMPONENTS CXX)
+find_dependency(OpenSSL COMPONENTS Crypto)
 include(${CMAKE_CURRENT_LIST_DIR}/psfcTargets.cmake)
 ]] @ONLY)
 install(FILES

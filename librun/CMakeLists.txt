@@ -3,6 +3,7 @@
 # psfc-optimize, an MPI driver or the Python module drive step by step.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(psfc_run
+  src/build_info.cpp
   src/checkpoint.cpp
   src/experiment.cpp
   src/stage_objective.cpp
@@ -17,8 +18,8 @@ target_compile_features(psfc_run PUBLIC cxx_std_20)
 target_link_libraries(psfc_run
   PUBLIC psfc::eval psfc::cdb psfc::pso psfc::io nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)
-# build_info.hpp: the version, and the sources' folder whose git commit goes into provenance.
-target_compile_definitions(psfc_run PUBLIC
+# build_info.cpp: the version, and the sources' folder whose git commit goes into provenance.
+target_compile_definitions(psfc_run PRIVATE
   PSFC_VERSION="${PROJECT_VERSION}" PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(TARGETS psfc_run EXPORT psfcTargets

@@ -54,12 +54,16 @@ std::size_t count_or(JsonObjectReader& r, std::string_view key, std::size_t fall
   return static_cast<std::size_t>(r.integer_or(key, static_cast<int>(fallback), min));
 }
 
+// "format" and "version" are optional, as in a field file: absent, the file is read as the
+// current version; present, they must name it.
 void check_format(JsonObjectReader& root) {
-  const std::string format = root.string("format");
-  if (format != kExperimentFormat) {
-    root.fail("format", std::string("expected \"") + kExperimentFormat + "\", got \"" + format + "\"");
+  if (root.has("format")) {
+    const std::string format = root.string("format");
+    if (format != kExperimentFormat) {
+      root.fail("format", std::string("expected \"") + kExperimentFormat + "\", got \"" + format + "\"");
+    }
   }
-  root.integer("version", kExperimentVersion, kExperimentVersion);
+  if (root.has("version")) root.integer("version", kExperimentVersion, kExperimentVersion);
 }
 
 Weights read_weights(JsonObjectReader r) {

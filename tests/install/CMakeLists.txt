@@ -1,5 +1,6 @@
 # Install test: `cmake --install` this build into a fresh prefix, then configure, build and run
-# a tiny consumer project that uses find_package(psfc) and psfc::pso. A sanitizer build's
+# a tiny consumer project that uses find_package(psfc), links every exported library and runs a
+# short staged experiment through psfc::run. A sanitizer build's
 # libraries need the sanitizer runtime, so the consumer is compiled and linked with the same
 # -fsanitize flags (and then runs instrumented too).
 set(_psfc_consumer_flags "")

@@ -138,3 +138,17 @@ TEST_CASE("stage summaries are typed and agree with the table and its provenance
   const run::StageSummary back = run::stage_summary_from_json(run::to_json(done[1]), "x.json", "/s");
   CHECK(run::to_json(back) == run::to_json(done[1]));
 }
+
+TEST_CASE("an experiment without \"format\" and \"version\" reads as the current version, as a field does", "[run][experiment]") {
+  const fs::path dir = fresh_dir("format");
+  const std::string body = R"("name": "m", "bbc": 0, "fields": [")" + (kFields / "field01.json").string() +
+                           R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "output": {"table": "t.json", "log": "l.csv"})";
+  write_text(dir / "minimal.json", "{" + body + "}");
+  write_text(dir / "explicit.json", R"({"format": "psfc-experiment", "version": 1, )" + body + "}");
+  const run::Experiment minimal = run::load_experiment(dir / "minimal.json");
+  CHECK(minimal.hash == run::load_experiment(dir / "explicit.json").hash);
+  write_text(dir / "future.json", R"({"version": 2, )" + body + "}");
+  CHECK_THROWS_WITH(run::load_experiment(dir / "future.json"), Catch::Contains("/version"));
+  write_text(dir / "other.json", R"({"format": "psfc-field", )" + body + "}");
+  CHECK_THROWS_WITH(run::load_experiment(dir / "other.json"), Catch::Contains("/format: expected \"psfc-experiment\""));
+}
