@@ -2,8 +2,10 @@
 add_library(psfc_pso
   src/exhaustive.cpp
   src/names.cpp
+  src/options_json.cpp
   src/problem.cpp
   src/state.cpp
+  src/state_json.cpp
   src/swarm.cpp)
 add_library(psfc::pso ALIAS psfc_pso)
 set_target_properties(psfc_pso PROPERTIES EXPORT_NAME pso OUTPUT_NAME psfc_pso)

@@ -10,13 +10,6 @@ namespace psfc::tools {
 
 namespace {
 
-// StateError's what() starts with its own path; the InputError carries the path already.
-std::string without_path(const pso::StateError& e) {
-  const std::string what = e.what();
-  const std::string prefix = (e.path().empty() ? std::string("/") : e.path()) + ": ";
-  return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
-}
-
 // The swarm state must fit the stage it continues; checked here, with the rest of the file,
 // so a bad one is refused before anything runs or is written (it used to surface only when
 // the stage started). The problem's fitness is never called: from_state only reads.
@@ -26,11 +19,7 @@ void check_swarm_state(const nlohmann::json& state, const std::string& file, con
   const pso::Problem problem = pso::Problem::integer(
       static_cast<std::size_t>(cdb::particle_length(stage.bbc)), -1, 1,
       [](const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd> f) { f.setZero(); });
-  try {
-    (void)pso::Swarm::from_state(problem, eval::swarm_options(stage, c.table), state);
-  } catch (const pso::StateError& error) {
-    throw io::InputError(file, "/swarm" + error.path(), without_path(error));
-  }
+  (void)pso::Swarm::from_state(problem, eval::swarm_options(stage, c.table), state, file, "/swarm");
 }
 
 // One finished stage's summary: the counts the resumed run adds up must be there.

@@ -2,8 +2,8 @@
 // tests/fuzz/checkpoint-experiment/staged.json (loaded once). For each input, as psfc_optimize.cpp does:
 // tools::checkpoint_from_json, the totals over the finished stages' summaries, then, when the
 // checkpoint holds a swarm, pso::Swarm::from_state on the stage's problem and options (the
-// checkpoint's table as base), and the resumed swarm steps to its end. Expected rejections:
-// io::InputError from the loader, pso::StateError from from_state.
+// checkpoint's table as base), and the resumed swarm steps to its end. The expected rejection,
+// from the loader and from from_state alike: io::InputError.
 //
 // The stage's fitness here is a cheap stand-in (the sum of the codes), not the rollouts of
 // StageObjective: from_state and step do not depend on what the fitness computes, and rollouts
@@ -46,11 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         static_cast<std::size_t>(cdb::particle_length(stage.bbc)), -1, 1,
         [](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) { f = x.rowwise().sum(); });
     const pso::Options options = eval::swarm_options(stage, checkpoint.table);
-    try {
-      pso::Swarm swarm = pso::Swarm::from_state(problem, options, checkpoint.swarm);
-      while (!swarm.done()) swarm.step();
-    } catch (const pso::StateError&) {
-      // The documented rejection of a malformed swarm state.
-    }
+    pso::Swarm swarm = pso::Swarm::from_state(problem, options, checkpoint.swarm, "fuzz-checkpoint.json", "/swarm");
+    while (!swarm.done()) swarm.step();
   });
 }

@@ -1,6 +1,6 @@
-// What every fuzz target treats as a finding. A loader may reject its input only with its
-// documented error type (psfc::io::InputError, for the checkpoint's swarm psfc::pso::StateError);
-// any other exception escaping it is a bug (a tool would print a message without the file and
+// What every fuzz target treats as a finding. A loader may reject its input only with the
+// documented error type, psfc::io::InputError (the checkpoint's swarm state included); any
+// other exception escaping it is a bug (a tool would print a message without the file and
 // JSON path, or exit with the wrong status), so it aborts and libFuzzer saves the input. Crashes,
 // hangs (-timeout) and sanitizer reports are findings by themselves.
 #pragma once

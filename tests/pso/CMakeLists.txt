@@ -10,7 +10,8 @@ add_executable(test-pso
   test_stopping.cpp
   test_record.cpp
   test_mutation.cpp
-  test_local_search.cpp)
+  test_local_search.cpp
+  test_options_json.cpp)
 target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
 catch_discover_tests(test-pso TEST_PREFIX "pso/")
 

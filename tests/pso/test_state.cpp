@@ -74,7 +74,7 @@ TEST_CASE("the state holds what the brief lists") {
   CHECK(j["cache"].size() == s.evaluations());
 }
 
-TEST_CASE("malformed states raise StateError naming the JSON path") {
+TEST_CASE("malformed states raise io::InputError naming the JSON path") {
   Options o;
   o.stopping.max_iterations = 20;
   const Problem p = Problem::box(8, -1, 1, test::shifted_sphere(Eigen::VectorXd::Zero(8)));
@@ -84,9 +84,10 @@ TEST_CASE("malformed states raise StateError naming the JSON path") {
   const auto error_path = [&](const json& bad) -> std::string {
     try {
       Swarm::from_state(p, o, bad);
-    } catch (const StateError& e) {
-      CHECK_THAT(e.what(), Catch::StartsWith(e.path().empty() ? "/" : e.path()));
-      return e.path();
+    } catch (const psfc::io::InputError& e) {
+      CHECK(e.file() == "swarm state");
+      CHECK_THAT(e.what(), Catch::StartsWith("swarm state: " + (e.json_path().empty() ? "(root)" : e.json_path()) + ": "));
+      return e.json_path();
     }
     return "(no error)";
   };
@@ -131,4 +132,24 @@ TEST_CASE("malformed states raise StateError naming the JSON path") {
   CHECK(error_path(bad) == "/coefficient_random");
   CHECK(error_path(json::array()) == "");
   CHECK_NOTHROW(Swarm::from_state(p, o, good));
+
+  // A state inside a larger file: the error names that file, and its path starts at the
+  // state's pointer there.
+  bad = good;
+  bad["velocities"][3][7] = "fast";
+  try {
+    Swarm::from_state(p, o, bad, "run.ckpt.json", "/swarm");
+    FAIL("no error");
+  } catch (const psfc::io::InputError& e) {
+    CHECK(e.file() == "run.ckpt.json");
+    CHECK(e.json_path() == "/swarm/velocities/3/7");
+    CHECK(std::string(e.what()) == "run.ckpt.json: /swarm/velocities/3/7: expected a number (or \"inf\", \"-inf\", \"nan\")");
+  }
+  try {
+    Swarm::from_state(p, o, json::array(), "run.ckpt.json", "/swarm");
+    FAIL("no error");
+  } catch (const psfc::io::InputError& e) {
+    CHECK(e.json_path() == "/swarm");
+    CHECK(e.message() == "expected a swarm state object");
+  }
 }

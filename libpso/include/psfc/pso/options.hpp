@@ -5,8 +5,9 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <string_view>
 #include <vector>
+
+#include "psfc/pso/names.hpp"
 
 namespace psfc::pso {
 
@@ -169,11 +170,5 @@ struct Options {
   /// is not evaluated again. Ignored when any dimension is continuous.
   bool cache = true;
 };
-
-std::string_view to_string(VelocityRule rule) noexcept;
-std::string_view to_string(InertiaSchedule schedule) noexcept;
-std::string_view to_string(Topology topology) noexcept;
-std::string_view to_string(BoundHandling bounds) noexcept;
-std::string_view to_string(MutationCentre centre) noexcept;
 
 }  // namespace psfc::pso

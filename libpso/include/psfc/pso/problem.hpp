@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "psfc/pso/names.hpp"
+
 namespace psfc::pso {
 
 /// How a dimension is searched.

@@ -18,15 +18,18 @@
 // batch function then sees exact integers and each distinct vector is evaluated once (cache).
 // To checkpoint: pso::Swarm swarm(problem, options); swarm.step(); ... swarm.state_json(), and
 // later pso::Swarm::from_state(problem, options, json).run() continues bit for bit.
+// Options as JSON (flat, keys named as the fields): pso::to_json(options) and
+// pso::options_from_json(json, file, pointer); enum names: pso::to_string, pso::from_string.
 // Ground truth for small integer spaces: pso::exhaustive_minimize(problem) scores every point in
 // batches and returns the optimum, the first point reaching it and how many share it.
 
 #include "psfc/pso/exhaustive.hpp"
+#include "psfc/pso/names.hpp"
 #include "psfc/pso/options.hpp"
+#include "psfc/pso/options_json.hpp"
 #include "psfc/pso/problem.hpp"
 #include "psfc/pso/random.hpp"
 #include "psfc/pso/record.hpp"
-#include "psfc/pso/state_error.hpp"
 #include "psfc/pso/swarm.hpp"
 
 namespace psfc::pso {

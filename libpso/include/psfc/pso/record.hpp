@@ -3,10 +3,11 @@
 
 #include <cstddef>
 #include <functional>
-#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "psfc/pso/names.hpp"
 
 namespace psfc::pso {
 
@@ -35,8 +36,6 @@ enum class StopReason {
   callback,           ///< the observer asked to stop
   space_exhausted,    ///< all-integer problem: every point of the space has been evaluated
 };
-
-std::string_view to_string(StopReason reason) noexcept;
 
 /// Sees every record; return false to stop the run (reason `callback`).
 using Observer = std::function<bool(const IterationRecord&)>;

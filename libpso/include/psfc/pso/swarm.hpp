@@ -7,16 +7,17 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "psfc/io/input_error.hpp"
 #include "psfc/pso/options.hpp"
 #include "psfc/pso/problem.hpp"
 #include "psfc/pso/random.hpp"
 #include "psfc/pso/record.hpp"
-#include "psfc/pso/state_error.hpp"
 
 namespace psfc::pso {
 
@@ -33,9 +34,12 @@ class Swarm {
   Swarm(Problem problem, Options options);
 
   /// Rebuilds a swarm saved by state_json(); it continues bit-identically when `problem` and
-  /// `options` are the ones it was saved with. Throws StateError naming the JSON path of the
-  /// first malformed or inconsistent value.
-  static Swarm from_state(Problem problem, Options options, const nlohmann::json& state);
+  /// `options` are the ones it was saved with. Throws io::InputError at the first malformed or
+  /// inconsistent value: `file` names the source, and the error's JSON path is `pointer` (where
+  /// the state sits in that file, e.g. "/swarm" in a checkpoint) followed by the value's path
+  /// in the state ("ck.json: /swarm/velocities/3/7: expected a number ...").
+  static Swarm from_state(Problem problem, Options options, const nlohmann::json& state,
+                          const std::string& file = "swarm state", const std::string& pointer = "");
 
   /// One iteration: move every particle (except in the first iteration), evaluate the batch,
   /// update the bests and the links, append a record, and check the stopping criteria.
