@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "psfc/io/json_reader.hpp"
+#include "psfc/pso/names.hpp"
 
 namespace psfc::run {
 namespace {
@@ -28,15 +29,11 @@ eval::Weights read_weights(io::JsonObjectReader r) {
   return w;
 }
 
-// TEMPORARY until libpso's from_string lands.
 pso::StopReason read_stop_reason(io::JsonObjectReader& r) {
   const std::string name = r.string("stop_reason");
-  for (int k = 0; k <= static_cast<int>(pso::StopReason::space_exhausted); ++k) {
-    if (pso::to_string(static_cast<pso::StopReason>(k)) == name) return static_cast<pso::StopReason>(k);
-  }
-  r.fail("stop_reason", "expected a stop reason, got \"" + name + "\"");
+  if (const auto reason = pso::from_string<pso::StopReason>(name)) return *reason;
+  r.fail("stop_reason", "expected one of " + pso::quoted_names<pso::StopReason>() + ", got \"" + name + "\"");
 }
-
 }  // namespace
 
 nlohmann::json to_json(const StageSummary& s) {
