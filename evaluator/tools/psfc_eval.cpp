@@ -4,7 +4,9 @@
 //
 // Exit status: 0 done, 1 a failure while running, 2 bad input or command line.
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -112,12 +114,16 @@ int run(const Args& args) {
   } else {
     std::printf("%s on %zu fields, weights c1..c4 = %g %g %g %g\n", table_name.c_str(), scores.size(), weights.c1,
                 weights.c2, weights.c3, weights.c4);
-    std::printf("%-10s %10s %8s %8s %6s %9s  %s\n", "field", "fitness", "time", "way", "coll", "wall", "reached");
+    // One width for the name column of every row, so the numbers line up under their headers.
+    std::size_t name_width = std::max(std::strlen("field"), std::strlen("total"));
+    for (const auto& s : scores) name_width = std::max(name_width, s.field.size());
+    const int w = static_cast<int>(name_width);
+    std::printf("%-*s %10s %8s %8s %6s %9s  %s\n", w, "field", "fitness", "time", "way", "coll", "wall", "reached");
     for (const auto& s : scores) {
-      std::printf("%-10s %10.4f %8.4f %8.4f %6g %9.4f  %s\n", s.field.c_str(), s.terms.total, s.terms.time,
+      std::printf("%-*s %10.4f %8.4f %8.4f %6g %9.4f  %s\n", w, s.field.c_str(), s.terms.total, s.terms.time,
                   s.terms.way, s.terms.coll, s.terms.wall, s.reached_all ? "yes" : "no");
     }
-    std::printf("%-10s %10.4f\n", "total", total);
+    std::printf("%-*s %10.4f\n", w, "total", total);
   }
 
   if (!args.pictures.empty()) {

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +26,18 @@ namespace {
 const fs::path kFields = fs::path(PSFC_SOURCE_DIR) / "experiments" / "fields";
 std::string field(const std::string& name) { return (kFields / (name + ".json")).string(); }
 const std::string kExe = PSFC_EVAL_EXE;
+
+// [begin, end) of each blank-separated word of a line.
+std::vector<std::pair<std::size_t, std::size_t>> word_spans(const std::string& line) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  std::size_t at = 0;
+  while ((at = line.find_first_not_of(' ', at)) != std::string::npos) {
+    const std::size_t end = std::min(line.find(' ', at), line.size());
+    spans.emplace_back(at, end);
+    at = end;
+  }
+  return spans;
+}
 
 std::uint32_t be32(const std::string& s, std::size_t at) {
   return (std::uint32_t(std::uint8_t(s[at])) << 24) | (std::uint32_t(std::uint8_t(s[at + 1])) << 16) |
@@ -72,6 +87,46 @@ TEST_CASE("the text table lists every field and the total and --experiment suppl
     CHECK(r.out.find(name) != std::string::npos);
   }
   CHECK(r.out.find("field01") == std::string::npos);
+}
+
+TEST_CASE("the text table's columns line up when a field's name is longer than the others") {
+  const fs::path dir = fresh_dir("eval-long-name");
+  const std::string long_name = "h06-narrow-corridor";
+  // A straight corridor 1.2 m wide: SFCR drives it end to end.
+  write_text(dir / "corridor.json", R"({"name": ")" + long_name + R"(", "start": [1, 5, 0], "targets": [[9, 5]],
+      "walls": [[0, 4.4, 10, 4.4], [0, 5.6, 10, 5.6]]})");
+  const auto r = run_tool(kExe, "sfcr " + field("field01") + " " + (dir / "corridor.json").string() + " " + field("field10"), dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  INFO(r.out);
+  std::vector<std::string> lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // The title, the header, one row per field, the total.
+  REQUIRE(lines.size() == 6);
+  const std::vector<std::string> rows(lines.begin() + 1, lines.begin() + 5);
+  CHECK(rows[0].rfind("field ", 0) == 0);
+  CHECK(rows[1].rfind("field01 ", 0) == 0);
+  CHECK(rows[2].rfind(long_name + " ", 0) == 0);
+  CHECK(rows[3].rfind("field10 ", 0) == 0);
+  CHECK(lines[5].rfind("total ", 0) == 0);
+
+  // Numbers are right-aligned: fitness, time, way, coll and wall end where their headers end;
+  // "reached" is left-aligned, so its values start where it starts.
+  const auto header = word_spans(rows[0]);
+  REQUIRE(header.size() == 7);
+  CHECK(header[1].first > long_name.size());
+  for (const std::string& row : rows) {
+    INFO(row);
+    const auto words = word_spans(row);
+    REQUIRE(words.size() == 7);
+    CHECK(words[0].first == 0);
+    for (std::size_t c = 1; c <= 5; ++c) CHECK(words[c].second == header[c].second);
+    CHECK(words[6].first == header[6].first);
+  }
+  const auto total = word_spans(lines[5]);
+  REQUIRE(total.size() == 2);
+  CHECK(total[1].second == header[1].second);
 }
 
 TEST_CASE("pictures: psfc-eval writes two real PNGs per field of the expected size with a trajectory drawn") {
