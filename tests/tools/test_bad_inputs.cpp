@@ -393,6 +393,21 @@ TEST_CASE("a directory or a missing file where a file is expected exits 2 naming
   }
 }
 
+TEST_CASE("a sweep CSV with a value that is not a finite number exits 2 naming the line and column", "[bad-input]") {
+  // The plot's axes are sized from the values, so inf or nan has no place to be drawn.
+  const fs::path dir = fresh_dir("bad-input-sweep-csv");
+  const fs::path log_dir = fresh_dir("bad-input-sweep-csv-stderr");
+  for (const char* value : {"inf", "nan", "-inf"}) {
+    write_text(dir / "sweep.csv", std::string("c1,c2,c3,c4,time,way,coll,wall\n1,1,1,1,0.5,0.1,0,0.2\n2,1,1,1,0.4,") +
+                                      value + ",0,0.3\n");
+    const auto r = run_tool(std::string("cd ") + quoted(dir) + " && " + PSFC_SWEEP_PLOT_EXE, "sweep.csv out.png", log_dir);
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err == std::string("psfc-sweep-plot: sweep.csv:3: way: expected a finite number, got ") + value + "\n");
+    CHECK(!fs::exists(dir / "out.png"));
+  }
+}
+
 TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read", "[bad-input]") {
   // A resumed run adds up the summaries' evaluation counts; a summary without them used to end
   // psfc-optimize with status 1 (an uncaught JSON exception) instead of a bad-input message.
