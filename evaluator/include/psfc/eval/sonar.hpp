@@ -67,14 +67,28 @@ class SonarRing {
             {cos_h * d.x_m - sin_h * d.y_m, sin_h * d.x_m + cos_h * d.y_m}};
   }
 
+  // A beam's rays in the field frame go centre ray first: the sector table's beam cast tries
+  // them in this order, and the centre ray, most often the nearest, then bounds the side rays.
+  // Slot i holds ray kBeamOrder[i] (the index ray() and the noise key use).
+  static constexpr std::array<int, kBeamRayCount> kBeamOrder = {1, 0, 2};
+  using BeamDirs = std::array<Vec2, kBeamRayCount>;      // unit directions, in kBeamOrder
+  using BeamAngles = std::array<double, kBeamRayCount>;  // the directions' angles [rad]
+
   RobotParams robot_;
   SonarMask mask_;
   std::array<Vec2, kSonarCount> axis_;                                  // (cos, sin) of each bearing
   std::array<std::array<Vec2, kBeamRayCount>, kSonarCount> ray_dir_;    // (cos, sin) of bearing + offset
   std::array<std::array<double, kBeamRayCount>, kSonarCount> ray_angle_;  // bearing + offset [rad]
 
+  // The readings at the pose: per sonar in the mask, nearest(origin, dirs, angles_rad, sonar)
+  // gives the nearest echo of its beam [m], which is clamped to [sonar_min_m, sonar_max_m].
+  template <class Nearest>
+  SonarReadings sweep(const Pose& pose, Nearest&& nearest) const noexcept;
+  // A beam's nearest echo cast ray by ray, cast(origin, dir, angle_rad) giving each ray's hit
+  // [m], with the noise added to every echo.
   template <class Cast>
-  SonarReadings sweep(const Pose& pose, const SonarNoise& noise, std::uint64_t step, Cast&& cast) const noexcept;
+  static double nearest_echo(Vec2 origin, const BeamDirs& dirs, const BeamAngles& angles_rad, int sonar,
+                             const SonarNoise& noise, std::uint64_t step, Cast&& cast) noexcept;
 };
 
 }  // namespace psfc::eval
