@@ -1,6 +1,6 @@
 #pragma once
-// psfc-baseline functions: libpso against NLopt on the classic shifted benchmark functions
-// (issue 2, "Baseline against NLopt"). A benchmark, not a test.
+// psfc-baseline functions: libpso against NLopt on the classic shifted benchmark functions,
+// to place the swarm among established optimisers. A benchmark, not a test.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// psfc-baseline rules EXPERIMENT.json: how good is the rule search (issue 6)? The exhaustive
+// psfc-baseline rules EXPERIMENT.json: how good is the rule search? The exhaustive
 // optimum of a single-stage experiment's objective (the exact objective psfc-optimize
 // minimises, stage_objective.hpp) where 3^n is small enough, and at one budget of distinct
 // evaluations over several seeds: libpso with each velocity rule and topology and with the

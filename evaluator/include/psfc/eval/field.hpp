@@ -22,7 +22,8 @@ namespace psfc::eval {
 /// Format name and version of a field file.
 inline constexpr const char* kFieldFormat = "psfc-field";
 inline constexpr int kFieldVersion = 1;
-/// Most targets a field may list (added in phase 2: rollout outcomes keep them in fixed storage).
+/// Most targets a field may list: rollout outcomes keep them in fixed storage (plain data, no
+/// heap).
 inline constexpr int kMaxTargetsPerField = 16;
 
 /// A field as its file states it. The outer walls are not listed: they are always present.
@@ -44,9 +45,9 @@ struct Field {
 /// the JSON path: malformed JSON, unknown keys, wrong types, a polygon with fewer than 3 points,
 /// a zero-length segment, a start outside the field or with the body overlapping a wall or
 /// obstacle, a target outside the field or inside an obstacle, a time limit <= 0, a situation
-/// outside 0..7, no targets or more than kMaxTargetsPerField. Also rejected (phase 2): a wall
-/// endpoint or obstacle vertex outside the field, a polygon edge of zero length (a repeated
-/// point). Optional keys "format" ("psfc-field") and "version" (1) are checked when present.
+/// outside 0..7, no targets or more than kMaxTargetsPerField, a wall endpoint or obstacle
+/// vertex outside the field, a polygon edge of zero length (a repeated point). Optional keys
+/// "format" ("psfc-field") and "version" (1) are checked when present.
 [[nodiscard]] Field load_field(const std::filesystem::path& path,
                                const RobotParams& robot = {});
 /// The same checks on JSON already in memory; `file` names the source in errors.

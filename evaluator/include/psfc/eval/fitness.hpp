@@ -23,8 +23,8 @@ struct FitnessTerms {
   double total = 0.0;  ///< c1·time + c2·way + c3·coll + c4·wall
 };
 
-/// One target's terms (added in phase 2, for per-target reports): Time_i, Way_i, Coll_i,
-/// DeltaWallSq_i and c1·Time_i + c2·Way_i + c3·Coll_i + c4·DeltaWallSq_i.
+/// One target's terms, for per-target reports: Time_i, Way_i, Coll_i, DeltaWallSq_i and
+/// c1·Time_i + c2·Way_i + c3·Coll_i + c4·DeltaWallSq_i.
 [[nodiscard]] FitnessTerms target_fitness(const TargetOutcome& target, const Weights& weights) noexcept;
 
 /// Eq. 5 over the outcome's targets: each term summed in target order, and `total` the sum of

@@ -69,7 +69,7 @@ struct RolloutOutcome {
   std::array<TargetOutcome, kMaxTargets> targets{};  ///< first target_count entries are used
   int target_count = 0;                              ///< = the field's target count
   int steps = 0;                                     ///< all steps of the rollout
-  int fast_forward_steps = 0;                        ///< of `steps`, those accounted at a fixed point without being simulated (added in phase 2, for honest benchmarks)
+  int fast_forward_steps = 0;                        ///< of `steps`, those accounted at a fixed point without being simulated (a benchmark leaves them out of its steps/s)
   Pose final_pose;                                   ///< where the robot ended
   std::array<int, 8> steps_per_bbc{};                ///< steps spent in each bbc (situations check)
 };
