@@ -22,6 +22,8 @@
 #include <nlopt.hpp>
 #include <psfc/pso/pso.hpp>
 
+#include "statistics.hpp"
+
 namespace psfc::baseline {
 namespace {
 
@@ -190,11 +192,7 @@ double run_nlopt(nlopt::algorithm algorithm, const Shifted& f, std::size_t dim, 
   return tracker.best;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using psfc::tools::median;
 
 double thread_cpu_s() {
   timespec t{};

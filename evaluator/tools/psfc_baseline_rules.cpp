@@ -26,6 +26,7 @@
 #include "psfc/pso/pso.hpp"
 #include "rule_search.hpp"
 #include "stage_objective.hpp"
+#include "statistics.hpp"
 #include "tool_info.hpp"
 
 namespace psfc::baseline {
@@ -104,11 +105,7 @@ Optimum read_optimum(const std::string& file, const eval::Experiment& e, std::si
   return o;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using tools::median;
 
 struct MethodSummary {
   std::string method;
