@@ -27,6 +27,7 @@
 #include "rule_search.hpp"
 #include "psfc/run/stage_objective.hpp"
 #include "psfc/run/build_info.hpp"
+#include "statistics.hpp"
 
 namespace psfc::baseline {
 namespace {
@@ -99,11 +100,7 @@ Optimum read_optimum(const std::string& file, const run::Experiment& e, std::siz
   return o;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using tools::median;
 
 struct MethodSummary {
   std::string method;
