@@ -42,11 +42,11 @@ void for_each_field(O& o, Field&& field) {
   field("swarm_size", o.swarm_size, Count{.min = 1, .max = std::numeric_limits<std::uint32_t>::max()});
   field("velocity", o.velocity);
   field("inertia", o.inertia);
-  field("inertia_start", o.inertia_start, Real{});
-  field("inertia_end", o.inertia_end, Real{});
-  field("sigmoid_n", o.sigmoid_n, Real{});
-  field("cognitive", o.cognitive, Real{});
-  field("social", o.social, Real{});
+  field("inertia_start", o.inertia_start, Real{.min = 0.0});
+  field("inertia_end", o.inertia_end, Real{.min = 0.0});
+  field("sigmoid_n", o.sigmoid_n, Real{.min = 0.0, .max = 1.0});  // a fraction of the horizon K
+  field("cognitive", o.cognitive, Real{.min = 0.0});
+  field("social", o.social, Real{.min = 0.0});
   field("refresh_gap", o.refresh_gap, Count{.min = 1});
   field("learning_probability_min", o.learning_probability_min, Real{.min = 0.0, .max = 1.0});
   field("learning_probability_max", o.learning_probability_max, Real{.min = 0.0, .max = 1.0});
@@ -93,7 +93,7 @@ std::string describe(const Real& r) {
   if (std::isfinite(r.min) && std::isfinite(r.max))
     range = "a number in [" + shown(r.min) + ", " + shown(r.max) + "]";
   else if (std::isfinite(r.min))
-    range = "a number >= " + shown(r.min);
+    range = (r.infinite ? "a number >= " : "a finite number >= ") + shown(r.min);
   else if (std::isfinite(r.max))
     range = "a number <= " + shown(r.max);
   else

@@ -3,6 +3,9 @@
 #include <openssl/evp.h>
 
 #include <algorithm>
+#include <iterator>
+#include <type_traits>
+#include <utility>
 #include <array>
 #include <cstdio>
 #include <stdexcept>
@@ -10,6 +13,7 @@
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/field.hpp"
+#include "psfc/pso/options_json.hpp"
 
 namespace psfc::run {
 namespace {
@@ -19,19 +23,6 @@ using eval::field_from_json;
 namespace fs = std::filesystem;
 using io::InputError;
 using io::JsonObjectReader;
-
-const std::vector<std::string> kVelocityNames = {"inertia", "constriction", "spso2011"};
-const std::vector<std::string> kInertiaNames = {"constant", "linear", "sigmoid"};
-const std::vector<std::string> kTopologyNames = {"global_best", "ring", "von_neumann",
-                                                 "adaptive_random"};
-const std::vector<std::string> kBoundNames = {"absorb", "reflect", "random"};
-const std::vector<std::string> kMutationCentreNames = {"position", "personal_best"};
-
-template <class Enum>
-Enum enum_at(const std::vector<std::string>& names, const std::string& name) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  return static_cast<Enum>(it - names.begin());
-}
 
 fs::path relative_to(const fs::path& file, const std::string& entry) {
   const fs::path p(entry);
@@ -48,10 +39,6 @@ auto referred(const std::string& file, const std::string& at, Read&& read) {
   } catch (const InputError& e) {
     throw InputError(file, at, "in " + e.file() + ": " + (e.json_path().empty() ? "(root)" : e.json_path()) + ": " + e.message());
   }
-}
-
-std::size_t count_or(JsonObjectReader& r, std::string_view key, std::size_t fallback, int min) {
-  return static_cast<std::size_t>(r.integer_or(key, static_cast<int>(fallback), min));
 }
 
 // "format" and "version" are optional, as in a field file: absent, the file is read as the
@@ -80,55 +67,52 @@ nlohmann::json weights_json(const Weights& w) {
   return {{"c1", w.c1}, {"c2", w.c2}, {"c3", w.c3}, {"c4", w.c4}};
 }
 
-SwarmSettings read_swarm(JsonObjectReader r) {
-  SwarmSettings s;
-  s.size = count_or(r, "size", s.size, 1);
-  s.iterations = count_or(r, "iterations", s.iterations, 1);
-  s.evaluation_budget = count_or(r, "evaluation_budget", s.evaluation_budget, 0);
-  s.stall_iterations = count_or(r, "stall_iterations", s.stall_iterations, 0);
-  s.velocity = enum_at<pso::VelocityRule>(kVelocityNames, r.choice_or("velocity", "inertia", kVelocityNames));
-  s.inertia = enum_at<pso::InertiaSchedule>(kInertiaNames, r.choice_or("inertia", "sigmoid", kInertiaNames));
-  s.inertia_start = r.number_or("inertia_start", s.inertia_start, io::kNonNegative);
-  s.inertia_end = r.number_or("inertia_end", s.inertia_end, io::kNonNegative);
-  s.sigmoid_n = r.number_or("sigmoid_n", s.sigmoid_n, {.min = 0.0, .max = 1.0});
-  if (r.has("cognitive")) s.cognitive = r.number("cognitive", io::kNonNegative);
-  if (r.has("social")) s.social = r.number("social", io::kNonNegative);
-  s.topology = enum_at<pso::Topology>(kTopologyNames, r.choice_or("topology", "global_best", kTopologyNames));
-  s.informants = count_or(r, "informants", s.informants, 1);
-  s.velocity_clamp = r.number_or("velocity_clamp", s.velocity_clamp);
-  s.bounds = enum_at<pso::BoundHandling>(kBoundNames, r.choice_or("bounds", "absorb", kBoundNames));
-  s.mutation_probability = r.number_or("mutation_probability", s.mutation_probability, {.min = 0.0, .max = 1.0});
-  s.mutation_centre = enum_at<pso::MutationCentre>(
-      kMutationCentreNames, r.choice_or("mutation_centre", "position", kMutationCentreNames));
-  s.local_search_stall = count_or(r, "local_search_stall", s.local_search_stall, 0);
+// Set by the stage itself, never by its swarm block.
+constexpr pso::RefusedKey kSetByTheStage[] = {
+    {"seed", "not a swarm setting here: the experiment's \"seed\" sets it (stage k of a staged run gets seed + k)"},
+    {"initial_positions", "not a swarm setting here: \"seed_base\" puts the base table's codes in the swarm"}};
+// The names the block used before it took libpso's: refused with the new name, never guessed.
+constexpr std::pair<std::string_view, std::string_view> kRenamed[] = {
+    {"size", "swarm_size"}, {"iterations", "max_iterations"}, {"evaluation_budget", "max_evaluations"}};
+
+void read_swarm(JsonObjectReader r, Stage& s) {
+  for (const auto& [old_name, new_name] : kRenamed) {
+    if (r.has(old_name)) r.fail(old_name, "renamed \"" + std::string(new_name) + "\" (libpso's option names)");
+  }
+  pso::read_options(r, s.swarm, kSetByTheStage);
   s.seed_base = r.boolean_or("seed_base", s.seed_base);
-  s.cache = r.boolean_or("cache", s.cache);
+  if (s.swarm.stopping.max_iterations < 1) r.fail("max_iterations", "expected at least 1 iteration in a stage");
   r.finish();
-  return s;
 }
 
-nlohmann::json swarm_json(const SwarmSettings& s) {
-  nlohmann::json j = {{"size", s.size},
-                      {"iterations", s.iterations},
-                      {"evaluation_budget", s.evaluation_budget},
-                      {"stall_iterations", s.stall_iterations},
-                      {"velocity", pso::to_string(s.velocity)},
-                      {"inertia", pso::to_string(s.inertia)},
-                      {"inertia_start", s.inertia_start},
-                      {"inertia_end", s.inertia_end},
-                      {"sigmoid_n", s.sigmoid_n},
-                      {"topology", pso::to_string(s.topology)},
-                      {"informants", s.informants},
-                      {"velocity_clamp", s.velocity_clamp},
-                      {"bounds", pso::to_string(s.bounds)},
-                      {"seed_base", s.seed_base},
-                      {"cache", s.cache}};
-  j["cognitive"] = s.cognitive ? nlohmann::json(*s.cognitive) : nlohmann::json(nullptr);
-  j["social"] = s.social ? nlohmann::json(*s.social) : nlohmann::json(nullptr);
-  // Added after results were committed under these hashes: absent while off keeps them valid.
-  if (s.mutation_probability != 0.0) j["mutation_probability"] = s.mutation_probability;
-  if (s.mutation_centre != pso::MutationCentre::position) j["mutation_centre"] = pso::to_string(s.mutation_centre);
-  if (s.local_search_stall != 0) j["local_search_stall"] = s.local_search_stall;
+// The swarm's part of the experiment hash. Its form is frozen so that every published hash
+// (committed results, checkpoints) stays valid: three keys keep the names they had when the
+// first hashes were written, and every key added since enters only when it differs from the
+// stage default.
+nlohmann::json canonical_swarm(const pso::Options& o, bool seed_base) {
+  static constexpr std::pair<std::string_view, std::string_view> kFrozenNames[] = {
+      {"swarm_size", "size"}, {"max_iterations", "iterations"}, {"max_evaluations", "evaluation_budget"}};
+  static constexpr std::string_view kAlways[] = {"stall_iterations", "velocity",     "inertia",  "inertia_start",
+                                                 "inertia_end",      "sigmoid_n",    "topology", "informants",
+                                                 "velocity_clamp",   "bounds",       "cache",    "cognitive",
+                                                 "social"};
+  static constexpr std::string_view kNotHashed[] = {"seed", "initial_positions"};  // the stage's own
+  const nlohmann::json all = pso::to_json(o);
+  const nlohmann::json defaults = pso::to_json(stage_swarm_defaults());
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, frozen] : kFrozenNames) j[std::string(frozen)] = all.at(std::string(name));
+  for (const std::string_view key : kAlways) j[std::string(key)] = all.at(std::string(key));
+  j["seed_base"] = seed_base;
+  auto listed = [](std::string_view key, auto&& list) {
+    return std::any_of(std::begin(list), std::end(list), [&](const auto& entry) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(entry)>, std::string_view>) return entry == key;
+      else return entry.first == key;
+    });
+  };
+  for (const auto& [key, value] : all.items()) {
+    if (listed(key, kFrozenNames) || listed(key, kAlways) || listed(key, kNotHashed)) continue;
+    if (value != defaults.at(key)) j[key] = value;
+  }
   return j;
 }
 
@@ -192,7 +176,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   nlohmann::json field_contents;
   s.field_files = read_fields(root, file, field_contents);
   s.weights = read_weights(root.object("weights"));
-  if (root.has("swarm")) s.swarm = read_swarm(root.object("swarm"));
+  if (root.has("swarm")) read_swarm(root.object("swarm"), s);
   if (root.has("protect")) {
     JsonObjectReader p = root.object("protect");
     s.protect.penalty = p.number_or("penalty", s.protect.penalty, io::kNonNegative);
@@ -203,7 +187,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   s.seed = static_cast<std::uint64_t>(seed);
   s.sonar_noise_std_m = root.number_or("sonar_noise_std_m", 0.0, io::kNonNegative);
   out.canonical = {{"bbc", s.bbc},           {"fields", field_contents},
-                   {"weights", weights_json(s.weights)}, {"swarm", swarm_json(s.swarm)},
+                   {"weights", weights_json(s.weights)}, {"swarm", canonical_swarm(s.swarm, s.seed_base)},
                    {"protect", {{"penalty", s.protect.penalty}}},
                    {"sonar_noise_std_m", s.sonar_noise_std_m}};
   return out;
@@ -318,30 +302,21 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
   return e;
 }
 
-pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
-  const SwarmSettings& s = stage.swarm;
+pso::Options stage_swarm_defaults() {
   pso::Options o;
-  o.swarm_size = s.size;
-  o.velocity = s.velocity;
-  o.inertia = s.inertia;
-  o.inertia_start = s.inertia_start;
-  o.inertia_end = s.inertia_end;
-  o.sigmoid_n = s.sigmoid_n;
-  o.cognitive = s.cognitive;
-  o.social = s.social;
-  o.topology = s.topology;
-  o.informants = s.informants;
-  o.velocity_clamp = s.velocity_clamp;
-  o.bounds = s.bounds;
-  o.mutation_probability = s.mutation_probability;
-  o.mutation_centre = s.mutation_centre;
-  o.local_search_stall = s.local_search_stall;
-  o.stopping.max_iterations = s.iterations;
-  o.stopping.max_evaluations = s.evaluation_budget;
-  o.stopping.stall_iterations = s.stall_iterations;
+  o.swarm_size = 20;
+  o.velocity = pso::VelocityRule::inertia;
+  o.inertia = pso::InertiaSchedule::sigmoid;
+  o.topology = pso::Topology::global_best;
+  o.stopping.max_iterations = 15;
+  return o;
+}
+
+pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
+  pso::Options o = stage.swarm;
   o.seed = stage.seed;
-  o.cache = s.cache;
-  if (s.seed_base) {
+  o.initial_positions.clear();
+  if (stage.seed_base) {
     const std::vector<int> codes = cdb::particle_from_bbc_rules(stage.bbc, base.bbcs[static_cast<std::size_t>(stage.bbc)]);
     o.initial_positions.push_back(std::vector<double>(codes.begin(), codes.end()));
   }

@@ -60,7 +60,7 @@ StagedRun::StagedRun(Experiment experiment, RunOptions options)
     : experiment_(std::move(experiment)), options_(std::move(options)), started_(Clock::now()) {
   for (const Stage& s : experiment_.stages) {
     stage_worlds_.push_back(worlds_.get(s.field_files));
-    iterations_total_ += s.swarm.iterations;
+    iterations_total_ += s.swarm.stopping.max_iterations;
   }
   if (experiment_.evaluation) protected_worlds_ = worlds_.get(experiment_.evaluation->field_files);
   table_ = experiment_.base_table;
@@ -78,7 +78,7 @@ StagedRun::StagedRun(Experiment experiment, Checkpoint from, RunOptions options)
   log_ = std::move(from.log);
   elapsed_before_s_ = from.elapsed_s;
   if (!from.swarm.is_null()) resume_state_ = std::move(from.swarm);
-  for (std::size_t k = 0; k < stage_; ++k) iterations_before_ += experiment_.stages[k].swarm.iterations;
+  for (std::size_t k = 0; k < stage_; ++k) iterations_before_ += experiment_.stages[k].swarm.stopping.max_iterations;
 }
 
 fs::path StagedRun::table_dir() const { return experiment_.output.table.parent_path(); }
@@ -127,7 +127,7 @@ const StepReport& StagedRun::step() {
   report_.stage_count = experiment_.stages.size();
   report_.bbc = stage.bbc;
   report_.record = record;
-  report_.stage_iterations = stage.swarm.iterations;
+  report_.stage_iterations = stage.swarm.stopping.max_iterations;
   report_.stage_evaluations = record.evaluations - stage_evaluations_at_start_;
   report_.iterations_done = iterations_before_ + record.iteration;
   report_.iterations_total = iterations_total_;
@@ -167,7 +167,7 @@ void StagedRun::finish_stage() {
   s.rules = rules;
   stages_done_.push_back(std::move(s));
 
-  iterations_before_ += stage.swarm.iterations;
+  iterations_before_ += stage.swarm.stopping.max_iterations;
   swarm_.reset();
   objective_.reset();
   ++stage_;

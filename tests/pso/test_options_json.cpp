@@ -146,7 +146,7 @@ TEST_CASE("options JSON: infinite values where a field allows them") {
   CHECK(read_error(json{{"wall_time_s", "-inf"}}).json_path() == "/swarm/wall_time_s");
   const auto finite_only = read_error(json{{"inertia_start", "inf"}});
   CHECK(finite_only.json_path() == "/swarm/inertia_start");
-  CHECK(finite_only.message() == "expected a finite number, got \"inf\"");
+  CHECK(finite_only.message() == "expected a finite number >= 0, got \"inf\"");
 }
 
 TEST_CASE("options JSON: an unknown key is refused, the known keys listed") {
@@ -166,7 +166,7 @@ TEST_CASE("options JSON: wrong types name the path and what was expected") {
         "run.json: /swarm/swarm_size: expected an integer in [1, 4294967295], got a string");
   CHECK(read_error(json{{"max_iterations", 2.5}}).message() == "expected a non-negative integer, got a number");
   CHECK(read_error(json{{"cache", "yes"}}).message() == "expected true or false, got a string");
-  CHECK(read_error(json{{"cognitive", "x"}}).message() == "expected a finite number or null, got \"x\"");
+  CHECK(read_error(json{{"cognitive", "x"}}).message() == "expected a finite number >= 0 or null, got \"x\"");
   CHECK(read_error(json{{"mutation_probability", true}}).message() == "expected a number in [0, 1], got a boolean");
   CHECK(read_error(json{{"target_fitness", "low"}}).message() ==
         "expected a number or \"inf\", \"-inf\", got \"low\"");

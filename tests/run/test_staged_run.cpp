@@ -11,7 +11,10 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/run/checkpoint.hpp"
 #include "psfc/run/experiment.hpp"
+#include "psfc/pso/options_json.hpp"
 #include "psfc/run/staged_run.hpp"
+
+#include <tuple>
 
 namespace fs = std::filesystem;
 using namespace psfc;
@@ -32,7 +35,7 @@ void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) <
 std::string stage_file(int bbc, const std::string& field, int iterations) {
   return R"({"format": "psfc-experiment", "version": 1, "name": "s)" + std::to_string(bbc) + R"(", "bbc": )" +
          std::to_string(bbc) + R"(, "fields": [")" + (kFields / field).string() +
-         R"("], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 6, "iterations": )" +
+         R"("], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"swarm_size": 6, "max_iterations": )" +
          std::to_string(iterations) + R"(, "local_search_stall": 2, "mutation_probability": 0.1, "mutation_centre": "personal_best"},
          "output": {"table": "unused.json", "log": "unused.csv"}})";
 }
@@ -151,4 +154,57 @@ TEST_CASE("an experiment without \"format\" and \"version\" reads as the current
   CHECK_THROWS_WITH(run::load_experiment(dir / "future.json"), Catch::Contains("/version"));
   write_text(dir / "other.json", R"({"format": "psfc-field", )" + body + "}");
   CHECK_THROWS_WITH(run::load_experiment(dir / "other.json"), Catch::Contains("/format: expected \"psfc-experiment\""));
+}
+
+TEST_CASE("every libpso option can be set from a stage's swarm block, and the stage sets its seed and base itself", "[run][experiment]") {
+  const fs::path dir = fresh_dir("options");
+  // Each option at a value that is not the stage default (the JSON of libpso names them all).
+  pso::Options wanted = run::stage_swarm_defaults();
+  wanted.swarm_size = 7;
+  wanted.velocity = pso::VelocityRule::comprehensive_learning;
+  wanted.inertia = pso::InertiaSchedule::linear;
+  wanted.inertia_start = 0.85;
+  wanted.inertia_end = 0.35;
+  wanted.sigmoid_n = 0.5;
+  wanted.cognitive = 1.25;
+  wanted.social = 0.75;
+  wanted.refresh_gap = 4;
+  wanted.learning_probability_min = 0.1;
+  wanted.learning_probability_max = 0.6;
+  wanted.topology = pso::Topology::von_neumann;
+  wanted.informants = 2;
+  wanted.velocity_clamp = 0.3;
+  wanted.bounds = pso::BoundHandling::reflect;
+  wanted.stopping.max_iterations = 9;
+  wanted.stopping.max_evaluations = 500;
+  wanted.stopping.target_fitness = 0.5;
+  wanted.stopping.stall_iterations = 3;
+  wanted.stopping.wall_time_s = 60.0;
+  wanted.mutation_probability = 0.02;
+  wanted.mutation_centre = pso::MutationCentre::personal_best;
+  wanted.local_search_stall = 2;
+  wanted.cache = false;
+  nlohmann::json block = pso::to_json(wanted);
+  block.erase("seed");
+  block.erase("initial_positions");
+  block["seed_base"] = false;
+  const std::string head = R"({"name": "o", "bbc": 3, "fields": [")" + (kFields / "field01.json").string() +
+                           R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "seed": 21, "output": {"table": "t.json", "log": "l.csv"}, "swarm": )";
+  write_text(dir / "all.json", head + block.dump() + "}");
+  const run::Experiment e = run::load_experiment(dir / "all.json");
+  const pso::Options got = run::swarm_options(e.stages[0], e.base_table);
+  pso::Options expected = wanted;
+  expected.seed = 21;  // the stage's
+  CHECK(pso::to_json(got) == pso::to_json(expected));
+  CHECK(got.initial_positions.empty());  // seed_base false
+
+  // The stage's own keys are refused inside the block, and so are the names used before libpso's.
+  for (const auto& [key, value, path] : {std::tuple{"seed", nlohmann::json(3), "/swarm/seed"},
+                                         std::tuple{"initial_positions", nlohmann::json::array(), "/swarm/initial_positions"},
+                                         std::tuple{"size", nlohmann::json(20), "/swarm/size"},
+                                         std::tuple{"iterations", nlohmann::json(20), "/swarm/iterations"}}) {
+    INFO(key);
+    write_text(dir / "bad.json", head + nlohmann::json{{key, value}}.dump() + "}");
+    CHECK_THROWS_WITH(run::load_experiment(dir / "bad.json"), Catch::Contains(std::string(path) + ":"));
+  }
 }

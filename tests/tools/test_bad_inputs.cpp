@@ -70,7 +70,7 @@ void write_wrapper(const fs::path& dir, const fs::path& field, const std::string
   write_text(dir / "wrapper.json",
              R"({"format": "psfc-experiment", "version": 1, "name": "wrapper", "bbc": 7, "fields": [")" +
                  field.string() + R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "base": ")" + base +
-                 R"(", "swarm": {"size": 4, "iterations": 2}, "output": {"table": "table.json", "log": "log.csv"}})");
+                 R"(", "swarm": {"swarm_size": 4, "max_iterations": 2}, "output": {"table": "table.json", "log": "log.csv"}})");
 }
 
 // THE TABLE: every tool that reads each kind of file. Adding a reader is one line here.
@@ -416,7 +416,7 @@ TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read",
   const fs::path dir = fresh_dir("bad-input-stages-done");
   write_text(dir / "stage.json", R"({"format": "psfc-experiment", "version": 1, "name": "s", "bbc": 7, "fields": [")" +
                                      (kFields / "field02.json").string() +
-                                     R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"size": 4, "iterations": 2}})");
+                                     R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"swarm_size": 4, "max_iterations": 2}})");
   write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged", "stages": ["stage.json", "stage.json"],
       "output": {"table": "t.json", "log": "l.csv"}})");
   const psfc::run::Experiment e = psfc::run::load_experiment(dir / "staged.json");

@@ -42,7 +42,7 @@ psfc::cdb::RuleTable still_base() {
 std::string experiment(double c1, int bbc = 0) {
   return R"({"format": "psfc-experiment", "version": 1, "name": "tiny-rules", "bbc": )" + std::to_string(bbc) +
          R"(, "base": "still.json", "fields": ["tiny-field.json"], "weights": {"c1": )" + std::to_string(c1) +
-         R"(, "c2": 1, "c3": 2, "c4": 0}, "swarm": {"size": 6, "iterations": 10}, "protect": {"penalty": 0},
+         R"(, "c2": 1, "c3": 2, "c4": 0}, "swarm": {"swarm_size": 6, "max_iterations": 10}, "protect": {"penalty": 0},
          "seed": 1, "output": {"table": "t.json", "log": "t.csv"}})";
 }
 

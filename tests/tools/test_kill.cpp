@@ -50,7 +50,7 @@ void write_experiment(const fs::path& dir) {
   write_text(dir / "experiment.json",
              R"({"format": "psfc-experiment", "version": 1, "name": "kill", "bbc": 7, "fields": [")" +
                  (kFields / "field04.json").string() + R"(", ")" + (kFields / "field10.json").string() +
-                 R"("], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 10, "iterations": 110, "cache": false},
+                 R"("], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"swarm_size": 10, "max_iterations": 110, "cache": false},
                  "seed": 3, "output": {"table": "unused.json", "log": "unused.csv"}})");
 }
 

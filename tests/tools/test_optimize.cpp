@@ -42,7 +42,7 @@ std::string field(const std::string& name) {
 std::string tiny_experiment(int iterations = 6, const std::string& extra = "") {
   std::string text = R"({"format": "psfc-experiment", "version": 1, "name": "tiny", "bbc": 7, "fields": [)";
   text.append(field("field04")).append(", ").append(field("field10"));
-  text.append(R"(], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 8, "iterations": )");
+  text.append(R"(], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"swarm_size": 8, "max_iterations": )");
   text.append(std::to_string(iterations)).append(R"(}, "seed": 3, )").append(extra);
   text.append(R"( "output": {"table": "tiny-table.json", "log": "tiny-log.csv"}})");
   return text;
@@ -52,7 +52,7 @@ std::string tiny_experiment(int iterations = 6, const std::string& extra = "") {
 void write_staged(const fs::path& dir) {
   write_text(dir / "s4.json", R"({"format": "psfc-experiment", "version": 1, "name": "s4", "bbc": 4,
       "fields": [)" + field("field07") + R"(], "weights": {"c1": 1, "c2": 1, "c3": 5, "c4": 0},
-      "swarm": {"size": 6, "iterations": 4}, "seed": 1,
+      "swarm": {"swarm_size": 6, "max_iterations": 4}, "seed": 1,
       "output": {"table": "unused.json", "log": "unused.csv"}})");
   write_text(dir / "s7.json", tiny_experiment(4));
   write_text(dir / "staged.json", R"({"format": "psfc-experiment", "version": 1, "name": "staged",
@@ -229,7 +229,7 @@ TEST_CASE("a checkpoint is refused once the experiment file or one of its fields
   const fs::path dir = fresh_dir("optimize-changed");
   fs::copy_file(kFields / "field04.json", dir / "f.json");
   const std::string experiment = R"({"format": "psfc-experiment", "version": 1, "name": "changed", "bbc": 7,
-      "fields": ["f.json"], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"size": 6, "iterations": 6},
+      "fields": ["f.json"], "weights": {"c1": 1, "c2": 1, "c3": 2, "c4": 2}, "swarm": {"swarm_size": 6, "max_iterations": 6},
       "seed": 4, "output": {"table": "t.json", "log": "l.csv"}})";
   write_text(dir / "e.json", experiment);
   REQUIRE(run_tool(optimize(dir, "e.json -q --stop-after 2"), "", dir).status == 130);
@@ -244,7 +244,7 @@ TEST_CASE("a checkpoint is refused once the experiment file or one of its fields
   std::string weights_changed = experiment;
   weights_changed.replace(weights_changed.find("\"c4\": 2"), 7, "\"c4\": 3");
   std::string swarm_changed = experiment;
-  swarm_changed.replace(swarm_changed.find("\"iterations\": 6"), 15, "\"iterations\": 7");
+  swarm_changed.replace(swarm_changed.find("\"max_iterations\": 6"), 19, "\"max_iterations\": 7");
   const std::vector<Change> changes = {
       {"a weight of the experiment", weights_changed, field_text},
       {"the swarm settings", swarm_changed, field_text},
@@ -280,7 +280,7 @@ TEST_CASE("a bad experiment exits with status 2 and one line naming file and JSO
   };
   const std::vector<Case> cases = {
       {tiny_experiment(6, R"("sonar_noise": 0.1,)"), "sonar_noise"},
-      {tiny_experiment(0), "/swarm/iterations"},
+      {tiny_experiment(0), "/swarm/max_iterations"},
       {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 9, "fields": [], "weights": {}, "output": {"table": "a.json", "log": "a.csv"}})", "/bbc"},
       {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 7, "fields": ["nosuch.json"], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "output": {"table": "a.json", "log": "a.csv"}})", "/fields/0"},
       {R"({"format": "psfc-experiment", "version": 1, "name": "x", "bbc": 7, "fields": [)" + field("field04") + R"(], "weights": {"c1": 1, "c2": 1, "c3": -1, "c4": 1}, "output": {"table": "a.json", "log": "a.csv"}})", "/weights/c3"},
@@ -345,7 +345,7 @@ namespace {
 // A one-field bbc3 experiment whose swarm block is {"size": 8<extra>} (extra: ", key: value...").
 std::string experiment_with_swarm(const std::string& extra) {
   return R"({"format": "psfc-experiment", "version": 1, "name": "m", "bbc": 3, "fields": ["f.json"],
-      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"size": 8)" + extra +
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 5}, "swarm": {"swarm_size": 8)" + extra +
          R"(}, "output": {"table": "t.json", "log": "l.csv"}})";
 }
 }  // namespace

@@ -115,12 +115,8 @@ double cec_error(double e) { return e < 1e-8 ? 0.0 : e; }
 
 pso::Options pso_options(const FunctionsOptions& o) {
   pso::Options options;  // the library's defaults unless --pso-velocity / --pso-topology
-  for (auto v : {pso::VelocityRule::inertia, pso::VelocityRule::constriction, pso::VelocityRule::spso2011,
-                 pso::VelocityRule::comprehensive_learning})
-    if (o.pso_velocity == pso::to_string(v)) options.velocity = v;
-  for (auto t : {pso::Topology::global_best, pso::Topology::ring, pso::Topology::von_neumann,
-                 pso::Topology::adaptive_random})
-    if (o.pso_topology == pso::to_string(t)) options.topology = t;
+  if (const auto v = pso::from_string<pso::VelocityRule>(o.pso_velocity)) options.velocity = *v;
+  if (const auto t = pso::from_string<pso::Topology>(o.pso_topology)) options.topology = *t;
   if (options.velocity == pso::VelocityRule::inertia) options.inertia = pso::InertiaSchedule::linear;
   if (o.pso_velocity_clamp >= 0.0) options.velocity_clamp = o.pso_velocity_clamp;
   if (o.pso_cognitive >= 0.0) options.cognitive = o.pso_cognitive;
@@ -251,9 +247,9 @@ CLI::App* add_functions_command(CLI::App& app, FunctionsOptions& o) {
   cmd->add_option("--dims", o.dims, "dimensions to run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--methods", o.methods, "methods to run")->capture_default_str()->check(CLI::IsMember(method_names));
   cmd->add_option("--pso-velocity", o.pso_velocity, "libpso velocity rule (default: the library's)")
-      ->check(CLI::IsMember({"inertia", "constriction", "spso2011", "comprehensive_learning"}));
+      ->check(CLI::IsMember(pso::name_list<pso::VelocityRule>()));
   cmd->add_option("--pso-topology", o.pso_topology, "libpso topology (default: the library's)")
-      ->check(CLI::IsMember({"global_best", "ring", "von_neumann", "adaptive_random"}));
+      ->check(CLI::IsMember(pso::name_list<pso::Topology>()));
   cmd->add_option("--pso-velocity-clamp", o.pso_velocity_clamp,
                   "libpso velocity clamp as a fraction of the range, 0 = none (default: the library's)");
   cmd->add_option("--pso-cognitive", o.pso_cognitive, "libpso cognitive coefficient c1 (default: the rule's)")

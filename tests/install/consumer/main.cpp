@@ -30,7 +30,7 @@ bool staged_run_works() {
   for (const int bbc : {0, 4}) {
     std::ofstream(dir / ("s" + std::to_string(bbc) + ".json"))
         << R"({"name": "s)" << bbc << R"(", "bbc": )" << bbc << R"(, "fields": ["field.json"],
-        "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"size": 4, "iterations": 3},
+        "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"swarm_size": 4, "max_iterations": 3},
         "output": {"table": "unused.json", "log": "unused.csv"}})";
   }
   std::ofstream(dir / "staged.json") << R"({"name": "consumer", "stages": ["s0.json", "s4.json"], "seed": 2,

@@ -13,7 +13,7 @@
 //    "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1},
 //    "base": "sfcr",                                            (or a rule-table path, relative
 //                                                               to the experiment file)
-//    "swarm": {"size": 20, "iterations": 15, ...},               (see SwarmSettings)
+//    "swarm": {"swarm_size": 20, "max_iterations": 15, ...},     (libpso's options, see stage_swarm_defaults)
 //    "protect": {"penalty": 100},                                (see Protection)
 //    "seed": 1, "threads": 2, "sonar_noise_std_m": 0.0,        (threads: >= 1, absent = all cores)
 //    "output": {"table": "results/bbc7.json", "log": "results/bbc7-log.csv"}}
@@ -45,40 +45,13 @@ using eval::Weights;
 inline constexpr const char* kExperimentFormat = "psfc-experiment";
 inline constexpr int kExperimentVersion = 1;
 
-/// The swarm of one stage, named like libpso's Options. Defaults: the author's modified PSO
-/// (inertia rule with the sigmoid decreasing inertia weight, SPEC §5), rounding integer coding
-/// (libpso's only one for integers), the base table's codes seeding one particle.
-struct SwarmSettings {
-  std::size_t size = 20;               ///< "size": particles
-  std::size_t iterations = 15;         ///< "iterations": iteration limit K (>= 1)
-  std::size_t evaluation_budget = 0;   ///< "evaluation_budget": distinct evaluations; 0 = off
-  std::size_t stall_iterations = 0;    ///< "stall_iterations": stop after this many without
-                                       ///< improvement; 0 = off
-  pso::VelocityRule velocity = pso::VelocityRule::inertia;       ///< "velocity"
-  pso::InertiaSchedule inertia = pso::InertiaSchedule::sigmoid;  ///< "inertia"
-  double inertia_start = 0.9;          ///< "inertia_start": w_s, dimensionless
-  double inertia_end = 0.4;            ///< "inertia_end": w_e, dimensionless
-  double sigmoid_n = 0.25;             ///< "sigmoid_n": SDIW n, dimensionless
-  std::optional<double> cognitive;     ///< "cognitive": c1 of the velocity rule; unset = rule's own
-  std::optional<double> social;        ///< "social": c2 of the velocity rule; unset = rule's own
-  pso::Topology topology = pso::Topology::global_best;  ///< "topology" (the paper's gbest PSO)
-  std::size_t informants = 3;          ///< "informants": adaptive_random only
-  double velocity_clamp = 0.2;         ///< "velocity_clamp": fraction of the range; <= 0 = none
-  pso::BoundHandling bounds = pso::BoundHandling::absorb;  ///< "bounds"
-  /// "mutation_probability": per integer coordinate per iteration, in [0, 1]; 0 = off
-  /// (pso::Options::mutation_probability). Enters the experiment hash only when nonzero, so
-  /// experiments without it keep their hashes.
-  double mutation_probability = 0.0;
-  /// "mutation_centre": "position" or "personal_best" (pso::MutationCentre); in the hash only
-  /// when not "position".
-  pso::MutationCentre mutation_centre = pso::MutationCentre::position;
-  /// "local_search_stall": iterations without a better best after which the swarm searches the
-  /// best's one-code changes (pso::Options::local_search_stall); 0 = off. In the hash only when
-  /// nonzero.
-  std::size_t local_search_stall = 0;
-  bool seed_base = true;               ///< "seed_base": the base table's codes are particle 0
-  bool cache = true;                   ///< "cache": evaluate each distinct code vector once
-};
+/// The swarm of a stage when its "swarm" block does not say otherwise: the author's modified
+/// PSO (SPEC §5): the inertia rule with the sigmoid decreasing inertia weight, global best, 20
+/// particles, 15 iterations, velocity clamp 0.2 of the range, the fitness cache. The block's
+/// keys are libpso's option names (psfc/pso/options_json.hpp: "swarm_size", "max_iterations",
+/// "topology", ...); "seed" and "initial_positions" are the stage's own (its "seed", and the
+/// base table's codes as particle 0 when "seed_base").
+[[nodiscard]] pso::Options stage_swarm_defaults();
 
 /// How a stage keeps the fields it may not make worse [chosen, see results/table2.md]: the
 /// stage objective is Σ_fields f + penalty · Σ_protected max(0, f − f_base), f_base being the
@@ -97,7 +70,8 @@ struct Stage {
   int bbc = 7;                                    ///< "bbc": 0..7
   std::vector<std::filesystem::path> field_files; ///< "fields", resolved against `file`
   Weights weights;                                ///< "weights": c1..c4 of eq. 5
-  SwarmSettings swarm;                            ///< "swarm"
+  pso::Options swarm = stage_swarm_defaults();    ///< "swarm" (its seed and initial positions: see swarm_options)
+  bool seed_base = true;                          ///< "swarm"/"seed_base": the base table's codes are particle 0
   Protection protect;                             ///< "protect"
   std::uint64_t seed = 1;                         ///< "seed" (after any override)
   double sonar_noise_std_m = 0.0;                 ///< "sonar_noise_std_m": 0 = exact sonars [m]
@@ -145,7 +119,8 @@ struct Experiment {
 [[nodiscard]] Experiment load_experiment(const std::filesystem::path& path,
                                          const ExperimentOverrides& overrides = {});
 
-/// libpso options of a stage (the base codes as particle 0 when seed_base).
+/// libpso options of a stage: its swarm with the stage's seed, and the base codes as particle 0
+/// when seed_base.
 [[nodiscard]] pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base);
 
 /// The evaluation fields of an experiment: its "evaluation" fields, else the union of the
