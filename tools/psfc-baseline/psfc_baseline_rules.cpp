@@ -259,7 +259,7 @@ int run_rules(const RulesOptions& o) {
                       p.best_fitness, rate);
         progress.line(text, p.evaluated == p.total);
       };
-    pso::ExhaustiveResult r = pso::exhaustive_minimize(pso::Problem::integer(n, -1, 1, direct), options);
+    pso::ExhaustiveResult r = pso::exhaustive_minimize(run::stage_problem(stage.bbc, direct), options);
     Optimum x;
     x.fitness = r.best_fitness;
     for (Eigen::Index d = 0; d < r.best_position.size(); ++d) x.codes.push_back(static_cast<int>(r.best_position(d)));
