@@ -12,7 +12,8 @@ add_library(psfc_eval
   src/noise.cpp
   src/raycast_grid.cpp
   src/sector_table.cpp
-  src/sonar.cpp)
+  src/sonar.cpp
+  src/trace.cpp)
 add_library(psfc::eval ALIAS psfc_eval)
 set_target_properties(psfc_eval PROPERTIES EXPORT_NAME eval)
 target_compile_features(psfc_eval PUBLIC cxx_std_20)

@@ -34,6 +34,9 @@ RolloutOutcome rollout(const World& world, const cdb::Controller& controller, co
   const FieldGeometry& geometry = *world.geometry;
   const RobotParams& robot = options.robot;
   const SonarRing ring(robot, controller_mask());
+  // A recording keeps all 16 ranges; the controller reads only its own sonars, whose readings
+  // are the same rays and so the same bits in both sweeps.
+  const SonarRing full_ring(robot, kAllSonars);
   // SPEC §6: "both walls seen" = d_left and d_right below the NEAR breakpoint b of d_left.
   const double wall_seen_m = controller.rules().memberships.d_left.b_m;
   const bool noisy = options.noise.std_m != 0.0;
@@ -101,7 +104,8 @@ RolloutOutcome rollout(const World& world, const cdb::Controller& controller, co
       in_contact = collided;
 
       if (recording != nullptr) {
-        recording->steps.push_back({static_cast<double>(step) * robot.dt_s, i, pose, trace, collided});
+        recording->steps.push_back({static_cast<double>(step) * robot.dt_s, i, pose, trace, collided,
+                                    full_ring.read(geometry, pose, options.noise, step)});
       }
       ++leg.steps_used;
       ++out.steps_per_bbc[static_cast<std::size_t>(bbc)];

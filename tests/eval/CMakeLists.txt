@@ -11,7 +11,8 @@ add_executable(test-eval
   test_noise.cpp
   test_raycast_grid.cpp
   test_sector_table.cpp
-  test_sonar.cpp)
+  test_sonar.cpp
+  test_trace.cpp)
 target_link_libraries(test-eval PRIVATE psfc::eval Catch2::Catch2WithMain)
 target_include_directories(test-eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test-eval PRIVATE PSFC_FIELDS_DIR="${PROJECT_SOURCE_DIR}/experiments/fields")

@@ -200,3 +200,24 @@ TEST_CASE("a field too large for the memory at hand: status 2 and one line namin
   CHECK(r.out.empty());
 #endif
 }
+
+TEST_CASE("the trace option writes one CSV per field, a row per simulated step") {
+  const fs::path dir = fresh_dir("eval-trace");
+  const auto r = run_tool(kExe, "sfcr " + field("field01") + " " + field("field06") + " --trace " + (dir / "trace").string(), dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* name : {"field01", "field06"}) {
+    const std::string csv = slurp(dir / "trace" / (std::string(name) + ".csv"));
+    REQUIRE_FALSE(csv.empty());
+    CHECK(csv.rfind("t_s,x_m,y_m,theta_rad,v_mps,omega_radps,bbc,", 0) == 0);
+    const auto lines = std::count(csv.begin(), csv.end(), '\n');
+    CHECK(lines > 10);
+    // Every line has the header's 34 columns.
+    std::size_t start = 0;
+    while (start < csv.size()) {
+      const std::size_t end = csv.find('\n', start);
+      CHECK(std::count(csv.begin() + static_cast<std::ptrdiff_t>(start), csv.begin() + static_cast<std::ptrdiff_t>(end), ',') == 33);
+      start = end + 1;
+    }
+  }
+}

@@ -20,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pictures.hpp"
+#include "psfc/eval/trace.hpp"
+#include "psfc/io/atomic_file.hpp"
 #include "psfc/cdb/controller.hpp"
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_table.hpp"
@@ -40,7 +42,7 @@ namespace tools = psfc::tools;
 
 constexpr const char* kUsage =
     "usage: psfc-eval TABLE|sfcr [FIELD.json...] [--experiment EXPERIMENT.json] [--weights c1,c2,c3,c4] "
-    "[--json] [--pictures DIR] [--threads N] (see --help)";
+    "[--json] [--pictures DIR] [--trace DIR] [--threads N] (see --help)";
 
 struct Args {
   std::string table;
@@ -49,6 +51,7 @@ struct Args {
   std::vector<double> weights;
   bool json = false;
   std::string pictures;
+  std::string trace;
   int threads = 0;  // 0: not given, all cores
 };
 
@@ -127,18 +130,25 @@ int evaluate(const Args& args) {
     std::printf("%-*s %10.4f\n", w, "total", total);
   }
 
-  if (!args.pictures.empty()) {
-    const fs::path dir = args.pictures;
-    fs::create_directories(dir);
+  // Pictures and traces replay each field with a recording rollout (the same trajectory: a
+  // recording changes nothing the robot does).
+  if (!args.pictures.empty() || !args.trace.empty()) {
+    if (!args.pictures.empty()) fs::create_directories(args.pictures);
+    if (!args.trace.empty()) fs::create_directories(args.trace);
     for (std::size_t i = 0; i < worlds.size(); ++i) {
       eval::Recording recording;
       (void)eval::rollout(*worlds[i], controller, options.rollout, &recording);
       const std::string name = worlds[i]->field.name;
-      const std::string title = table_name + " on " + name;
-      tools::draw_field_picture(worlds[i]->field, recording, scores[i].terms, title, dir / (name + "-path.png"));
-      tools::draw_weights_picture(worlds[i]->field, recording, title, dir / (name + "-weights.png"));
+      if (!args.pictures.empty()) {
+        const fs::path dir = args.pictures;
+        const std::string title = table_name + " on " + name;
+        tools::draw_field_picture(worlds[i]->field, recording, scores[i].terms, title, dir / (name + "-path.png"));
+        tools::draw_weights_picture(worlds[i]->field, recording, title, dir / (name + "-weights.png"));
+      }
+      if (!args.trace.empty()) io::write_file_atomically(fs::path(args.trace) / (name + ".csv"), eval::trace_csv(recording));
     }
-    if (!args.json) std::printf("pictures: %s/<field>-path.png, <field>-weights.png\n", dir.c_str());
+    if (!args.json && !args.pictures.empty()) std::printf("pictures: %s/<field>-path.png, <field>-weights.png\n", args.pictures.c_str());
+    if (!args.json && !args.trace.empty()) std::printf("traces: %s/<field>.csv (one row per step)\n", args.trace.c_str());
   }
   return 0;
 }
@@ -159,6 +169,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", args.json, "one JSON object: fields (field, fitness, time, way, coll, wall, reached), total");
   app.add_option("--pictures", args.pictures, "write DIR/<field>-path.png and DIR/<field>-weights.png");
+  app.add_option("--trace", args.trace,
+                 "write DIR/<field>.csv: one row per simulated step (pose, command, bbc, weights, 16 sonars, "
+                 "context inputs, collision, target; columns in the README)");
   app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")
       ->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;

@@ -81,6 +81,7 @@ struct StepRecord {
   Pose pose;                 ///< pose at the start of the step
   cdb::StepTrace trace;      ///< bbc, weights, behaviour commands, fused command
   bool collided = false;     ///< the step's move was reverted
+  SonarReadings sonar_m{};   ///< all 16 sonar ranges at the pose [m] (the controller reads 0..5, 11..15)
 };
 struct Recording {
   std::vector<StepRecord> steps;
