@@ -5,6 +5,7 @@ add_library(psfc_cdb
   src/controller.cpp
   src/fll.cpp
   src/rule_codes.cpp
+  src/rule_coding.cpp
   src/rule_table.cpp)
 add_library(psfc::cdb ALIAS psfc_cdb)
 target_include_directories(psfc_cdb PUBLIC

@@ -1,6 +1,8 @@
 #include "psfc/eval/batch.hpp"
 
+#include <array>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,12 +19,9 @@ int thread_count(int requested) noexcept { return requested > 0 ? requested : om
 
 }  // namespace
 
-BatchEvaluator::BatchEvaluator(std::vector<std::shared_ptr<const World>> worlds, cdb::RuleTable base, int bbc,
-                               Weights weights, BatchOptions options)
-    : worlds_(std::move(worlds)), base_(std::move(base)), bbc_(bbc), weights_(weights), options_(options) {
-  if (bbc_ < 0 || bbc_ >= cdb::kBbcCount) {
-    throw std::invalid_argument("BatchEvaluator: bbc " + std::to_string(bbc_) + " is outside 0..7");
-  }
+BatchEvaluator::BatchEvaluator(std::vector<std::shared_ptr<const World>> worlds, cdb::RuleTable base,
+                               cdb::RuleCoding coding, Weights weights, BatchOptions options)
+    : worlds_(std::move(worlds)), base_(std::move(base)), coding_(std::move(coding)), weights_(weights), options_(options) {
   if (worlds_.empty()) throw std::invalid_argument("BatchEvaluator: no fields to evaluate on");
   for (std::size_t f = 0; f < worlds_.size(); ++f) {
     if (!worlds_[f]) throw std::invalid_argument("BatchEvaluator: field " + std::to_string(f) + " is null");
@@ -31,13 +30,13 @@ BatchEvaluator::BatchEvaluator(std::vector<std::shared_ptr<const World>> worlds,
 }
 
 cdb::RuleTable BatchEvaluator::table_for(const Eigen::Ref<const Eigen::VectorXd>& codes) const {
-  const int length = cdb::particle_length(bbc_);
+  const auto length = static_cast<Eigen::Index>(coding_.dimension());
   if (codes.size() != length) {
-    throw std::invalid_argument("BatchEvaluator: a particle for bbc " + std::to_string(bbc_) + " has " +
+    throw std::invalid_argument("BatchEvaluator: a particle for bbcs " + coding_.label() + " has " +
                                 std::to_string(length) + " codes, got " + std::to_string(codes.size()));
   }
-  std::array<int, 20> ints{};
-  for (int j = 0; j < length; ++j) {
+  std::array<int, 128> ints{};  // the longest coding, all eight bbcs, has 100
+  for (Eigen::Index j = 0; j < length; ++j) {
     const double c = codes[j];
     // Decoded codes are integers held as doubles; rounding absorbs any representation slack.
     if (!std::isfinite(c) || c < -1.5 || c > 1.5) {
@@ -46,15 +45,27 @@ cdb::RuleTable BatchEvaluator::table_for(const Eigen::Ref<const Eigen::VectorXd>
     }
     ints[static_cast<std::size_t>(j)] = static_cast<int>(std::lround(c));
   }
-  cdb::RuleTable table = base_;
-  table.bbcs[static_cast<std::size_t>(bbc_)] =
-      cdb::bbc_rules_from_particle(bbc_, std::span<const int>(ints.data(), static_cast<std::size_t>(length)));
-  table.from_file[static_cast<std::size_t>(bbc_)] = false;
-  return table;
+  return coding_.decode(base_, std::span<const int>(ints.data(), static_cast<std::size_t>(length)));
 }
 
 void BatchEvaluator::evaluate_fields(const Eigen::Ref<const Eigen::MatrixXd>& positions,
                                      Eigen::Ref<Eigen::MatrixXd> per_field) const {
+  evaluate(positions, per_field, nullptr);
+}
+
+void BatchEvaluator::evaluate_fields(const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                                     Eigen::Ref<Eigen::MatrixXd> per_field, Eigen::Ref<Eigen::MatrixXd> unreached) const {
+  if (unreached.rows() != positions.rows() || unreached.cols() != static_cast<Eigen::Index>(worlds_.size())) {
+    throw std::invalid_argument("BatchEvaluator::evaluate_fields: the unreached counts are " + std::to_string(unreached.rows()) +
+                                " x " + std::to_string(unreached.cols()) + ", expected one per particle and field");
+  }
+  Eigen::MatrixXd counts(unreached.rows(), unreached.cols());
+  evaluate(positions, per_field, &counts);
+  unreached = counts;
+}
+
+void BatchEvaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::Ref<Eigen::MatrixXd> per_field,
+                              Eigen::MatrixXd* unreached) const {
   const Eigen::Index rows = positions.rows();
   const Eigen::Index fields = static_cast<Eigen::Index>(worlds_.size());
   if (per_field.rows() != rows || per_field.cols() != fields) {
@@ -69,6 +80,7 @@ void BatchEvaluator::evaluate_fields(const Eigen::Ref<const Eigen::MatrixXd>& po
     controllers.emplace_back(table_for(positions.row(p).transpose()), options_.behaviours);
   }
   std::vector<double> results(static_cast<std::size_t>(rows * fields));
+  std::vector<int> missed(unreached != nullptr ? results.size() : 0);
   const long long work = static_cast<long long>(rows) * static_cast<long long>(fields);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(thread_count(options_.threads))
   for (long long k = 0; k < work; ++k) {
@@ -77,10 +89,19 @@ void BatchEvaluator::evaluate_fields(const Eigen::Ref<const Eigen::MatrixXd>& po
     RolloutOptions ro = options_.rollout;
     ro.noise.field_index = f;   // noise keyed by the work item, never by the thread
     ro.noise.rollout_index = p;
-    results[static_cast<std::size_t>(k)] = fitness(rollout(*worlds_[f], controllers[p], ro), weights_).total;
+    const RolloutOutcome outcome = rollout(*worlds_[f], controllers[p], ro);
+    results[static_cast<std::size_t>(k)] = fitness(outcome, weights_).total;
+    if (!missed.empty()) {
+      int count = 0;
+      for (int t = 0; t < outcome.target_count; ++t) count += outcome.targets[static_cast<std::size_t>(t)].reached ? 0 : 1;
+      missed[static_cast<std::size_t>(k)] = count;
+    }
   }
   for (Eigen::Index p = 0; p < rows; ++p) {
-    for (Eigen::Index f = 0; f < fields; ++f) per_field(p, f) = results[static_cast<std::size_t>(p * fields + f)];
+    for (Eigen::Index f = 0; f < fields; ++f) {
+      per_field(p, f) = results[static_cast<std::size_t>(p * fields + f)];
+      if (unreached != nullptr) (*unreached)(p, f) = missed[static_cast<std::size_t>(p * fields + f)];
+    }
   }
 }
 

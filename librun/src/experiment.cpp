@@ -160,6 +160,58 @@ nlohmann::json table_identity(const cdb::RuleTable& table) {
   return j;
 }
 
+// "bbc": N, or "bbcs": [N, ...] or "all".
+void read_coding(JsonObjectReader& root, Stage& s) {
+  if (!root.has("bbcs")) {
+    s.bbc = root.integer("bbc", 0, cdb::kBbcCount - 1);
+    s.coding = cdb::RuleCoding::single(s.bbc);
+    return;
+  }
+  if (root.has("bbc")) root.fail("bbcs", "give \"bbc\" (one) or \"bbcs\" (several), not both");
+  const nlohmann::json& v = root.value("bbcs");
+  std::vector<int> bbcs;
+  if (v.is_string() && v.get<std::string>() == "all") {
+    bbcs = cdb::RuleCoding::all().bbcs();
+  } else if (v.is_array() && !v.empty()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string at = io::json_pointer_append(root.pointer("bbcs"), i);
+      if (!v[i].is_number_integer() || v[i].get<std::int64_t>() < 0 || v[i].get<std::int64_t>() >= cdb::kBbcCount) {
+        throw InputError(root.file(), at, "expected a bbc 0..7, got " + v[i].dump());
+      }
+      const int bbc = v[i].get<int>();
+      if (std::find(bbcs.begin(), bbcs.end(), bbc) != bbcs.end()) throw InputError(root.file(), at, "bbc " + std::to_string(bbc) + " is listed twice");
+      bbcs.push_back(bbc);
+    }
+  } else {
+    root.fail("bbcs", "expected \"all\" or a non-empty array of bbcs 0..7, got " + v.dump());
+  }
+  s.coding = cdb::RuleCoding(bbcs);
+  s.bbc = s.coding.is_single() ? bbcs.front() : -1;
+}
+
+Objective read_objective(JsonObjectReader r) {
+  Objective o;
+  const std::string aggregate = r.choice_or("aggregate", "sum", {"sum", "tail"});
+  o.aggregate = aggregate == "tail" ? Objective::Aggregate::tail : Objective::Aggregate::sum;
+  o.tail_fraction = r.number_or("tail_fraction", o.tail_fraction, {.min = 0.0, .max = 1.0, .min_exclusive = true});
+  o.tail_weight = r.number_or("tail_weight", o.tail_weight, io::kNonNegative);
+  o.unreached_penalty = r.number_or("unreached_penalty", o.unreached_penalty, io::kNonNegative);
+  o.code_penalty = r.number_or("code_penalty", o.code_penalty, io::kNonNegative);
+  r.finish();
+  return o;
+}
+
+nlohmann::json objective_json(const Objective& o) {
+  nlohmann::json j = {{"aggregate", o.aggregate == Objective::Aggregate::tail ? "tail" : "sum"},
+                      {"unreached_penalty", o.unreached_penalty},
+                      {"code_penalty", o.code_penalty}};
+  if (o.aggregate == Objective::Aggregate::tail) {
+    j["tail_fraction"] = o.tail_fraction;
+    j["tail_weight"] = o.tail_weight;
+  }
+  return j;
+}
+
 struct StageRead {
   Stage stage;
   nlohmann::json canonical;
@@ -172,24 +224,37 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   s.file = file;
   s.name = root.string("name");
   s.description = root.string_or("description", "");
-  s.bbc = root.integer("bbc", 0, cdb::kBbcCount - 1);
+  read_coding(root, s);
   nlohmann::json field_contents;
   s.field_files = read_fields(root, file, field_contents);
   s.weights = read_weights(root.object("weights"));
   if (root.has("swarm")) read_swarm(root.object("swarm"), s);
+  nlohmann::json protected_contents;
   if (root.has("protect")) {
     JsonObjectReader p = root.object("protect");
     s.protect.penalty = p.number_or("penalty", s.protect.penalty, io::kNonNegative);
+    if (p.has("fields")) s.protect.fields = read_fields(p, file, protected_contents);
     p.finish();
   }
+  if (root.has("objective")) s.objective = read_objective(root.object("objective"));
   const double seed = root.number_or("seed", 1.0, {.min = 0.0, .max = 9007199254740992.0});
   if (seed != static_cast<double>(static_cast<std::uint64_t>(seed))) root.fail("seed", "expected a whole number");
   s.seed = static_cast<std::uint64_t>(seed);
   s.sonar_noise_std_m = root.number_or("sonar_noise_std_m", 0.0, io::kNonNegative);
-  out.canonical = {{"bbc", s.bbc},           {"fields", field_contents},
+  s.noise_repeats = static_cast<std::size_t>(root.integer_or("noise_repeats", 1, 1, 1000));
+  if (s.noise_repeats > 1 && s.sonar_noise_std_m == 0.0) {
+    root.fail("noise_repeats", "repeats of a field differ only by their sonar noise: give sonar_noise_std_m > 0");
+  }
+  out.canonical = {{"fields", field_contents},
                    {"weights", weights_json(s.weights)}, {"swarm", canonical_swarm(s.swarm, s.seed_base)},
                    {"protect", {{"penalty", s.protect.penalty}}},
                    {"sonar_noise_std_m", s.sonar_noise_std_m}};
+  // Keys added after hashes were published enter the hash only when they are used.
+  if (s.coding.is_single()) out.canonical["bbc"] = s.bbc;
+  else out.canonical["bbcs"] = s.coding.bbcs();
+  if (s.protect.fields) out.canonical["protect"]["fields"] = protected_contents;
+  if (!s.objective.is_default()) out.canonical["objective"] = objective_json(s.objective);
+  if (s.noise_repeats != 1) out.canonical["noise_repeats"] = s.noise_repeats;
   return out;
 }
 
@@ -317,7 +382,7 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   o.seed = stage.seed;
   o.initial_positions.clear();
   if (stage.seed_base) {
-    const std::vector<int> codes = cdb::particle_from_bbc_rules(stage.bbc, base.bbcs[static_cast<std::size_t>(stage.bbc)]);
+    const std::vector<int> codes = stage.coding.encode(base);
     o.initial_positions.push_back(std::vector<double>(codes.begin(), codes.end()));
   }
   return o;

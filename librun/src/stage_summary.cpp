@@ -34,35 +34,72 @@ pso::StopReason read_stop_reason(io::JsonObjectReader& r) {
   if (const auto reason = pso::from_string<pso::StopReason>(name)) return *reason;
   r.fail("stop_reason", "expected one of " + pso::quoted_names<pso::StopReason>() + ", got \"" + name + "\"");
 }
-}  // namespace
+// One bbc's codes: an array of 5 codes per active behaviour.
+cdb::BbcRules read_codes(io::JsonObjectReader& codes, int bbc, const std::string& file) {
+  cdb::BbcRules rules;
+  for (int b = 0; b < cdb::kBehaviourCount; ++b) {
+    const auto behaviour = static_cast<cdb::Behaviour>(b);
+    if (!cdb::is_active(bbc, behaviour)) continue;
+    const std::string key(cdb::behaviour_name(behaviour));
+    const std::vector<double> code = codes.number_array(key, cdb::kInputCount, {.min = -1.0, .max = 1.0});
+    for (int j = 0; j < cdb::kInputCount; ++j) {
+      const double c = code[static_cast<std::size_t>(j)];
+      if (c != static_cast<int>(c)) {
+        throw io::InputError(file, io::json_pointer_append(codes.pointer(key), static_cast<std::size_t>(j)),
+                             "expected a rule code -1, 0 or 1");
+      }
+      rules.codes[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)] = static_cast<std::int8_t>(c);
+    }
+  }
+  return rules;
+}
 
-nlohmann::json to_json(const StageSummary& s) {
+nlohmann::json codes_json(int bbc, const cdb::BbcRules& rules) {
   nlohmann::json codes = nlohmann::json::object();
   for (int b = 0; b < cdb::kBehaviourCount; ++b) {
     const auto behaviour = static_cast<cdb::Behaviour>(b);
-    if (!cdb::is_active(s.bbc, behaviour)) continue;
-    const cdb::RuleCode& code = s.rules.codes[static_cast<std::size_t>(b)];
+    if (!cdb::is_active(bbc, behaviour)) continue;
+    const cdb::RuleCode& code = rules.codes[static_cast<std::size_t>(b)];
     codes[std::string(cdb::behaviour_name(behaviour))] = std::vector<int>(code.begin(), code.end());
   }
+  return codes;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const StageSummary& s) {
   nlohmann::json fields = nlohmann::json::array();
   for (const FieldFitness& f : s.fields) fields.push_back({{"field", f.field}, {"file", f.file}, {"fitness", f.fitness}});
-  return {{"stage", s.stage},
-          {"name", s.name},
-          {"file", s.file},
-          {"bbc", s.bbc},
-          {"seed", s.seed},
-          {"weights", weights_json(s.weights)},
-          {"fields", fields},
-          {"fitness", s.terms.total},
-          {"terms", {{"time", s.terms.time}, {"way", s.terms.way}, {"coll", s.terms.coll}, {"wall", s.terms.wall}}},
-          {"objective", s.objective},
-          {"base_objective", s.base_objective},
-          {"evaluations", s.evaluations},
-          {"cache_hits", s.cache_hits},
-          {"iterations", s.iterations},
-          {"stop_reason", pso::to_string(s.stop_reason)},
-          {"codes", codes},
-          {"rules", cdb::describe_bbc_rules(s.bbc, s.rules)}};
+  nlohmann::json j = {{"stage", s.stage},
+                      {"name", s.name},
+                      {"file", s.file},
+                      {"seed", s.seed},
+                      {"weights", weights_json(s.weights)},
+                      {"fields", fields},
+                      {"fitness", s.terms.total},
+                      {"terms", {{"time", s.terms.time}, {"way", s.terms.way}, {"coll", s.terms.coll}, {"wall", s.terms.wall}}},
+                      {"objective", s.objective},
+                      {"base_objective", s.base_objective},
+                      {"evaluations", s.evaluations},
+                      {"cache_hits", s.cache_hits},
+                      {"iterations", s.iterations},
+                      {"stop_reason", pso::to_string(s.stop_reason)}};
+  const std::vector<int>& bbcs = s.coding.bbcs();
+  if (s.coding.is_single()) {
+    j["bbc"] = bbcs.front();
+    j["codes"] = codes_json(bbcs.front(), s.rules.at(0));
+    j["rules"] = cdb::describe_bbc_rules(bbcs.front(), s.rules.at(0));
+  } else {
+    j["bbcs"] = bbcs;
+    j["codes"] = nlohmann::json::object();
+    j["rules"] = nlohmann::json::object();
+    for (std::size_t k = 0; k < bbcs.size(); ++k) {
+      const std::string key = "bbc" + std::to_string(bbcs[k]);
+      j["codes"][key] = codes_json(bbcs[k], s.rules.at(k));
+      j["rules"][key] = cdb::describe_bbc_rules(bbcs[k], s.rules.at(k));
+    }
+  }
+  return j;
 }
 
 StageSummary stage_summary_from_json(const nlohmann::json& json, const std::string& file, const std::string& pointer) {
@@ -74,7 +111,17 @@ StageSummary stage_summary_from_json(const nlohmann::json& json, const std::stri
   s.stage = read_count(r, "stage");
   s.name = r.string("name");
   s.file = r.string("file");
-  s.bbc = r.integer("bbc", 0, cdb::kBbcCount - 1);
+  if (r.has("bbcs")) {
+    std::vector<int> bbcs;
+    for (const double b : r.number_array("bbcs", 0, {.min = 0.0, .max = cdb::kBbcCount - 1})) bbcs.push_back(static_cast<int>(b));
+    try {
+      s.coding = cdb::RuleCoding(bbcs);
+    } catch (const std::invalid_argument& e) {
+      r.fail("bbcs", e.what());
+    }
+  } else {
+    s.coding = cdb::RuleCoding::single(r.integer("bbc", 0, cdb::kBbcCount - 1));
+  }
   s.seed = read_count(r, "seed");
   s.weights = read_weights(r.object("weights"));
   const nlohmann::json& fields = r.array("fields");
@@ -95,21 +142,17 @@ StageSummary stage_summary_from_json(const nlohmann::json& json, const std::stri
   s.iterations = read_count(r, "iterations");
   s.stop_reason = read_stop_reason(r);
   io::JsonObjectReader codes = r.object("codes");
-  for (int b = 0; b < cdb::kBehaviourCount; ++b) {
-    const auto behaviour = static_cast<cdb::Behaviour>(b);
-    if (!cdb::is_active(s.bbc, behaviour)) continue;
-    const std::string key(cdb::behaviour_name(behaviour));
-    const std::vector<double> code = codes.number_array(key, cdb::kInputCount, {.min = -1.0, .max = 1.0});
-    for (int j = 0; j < cdb::kInputCount; ++j) {
-      if (code[static_cast<std::size_t>(j)] != static_cast<int>(code[static_cast<std::size_t>(j)])) {
-        throw io::InputError(file, io::json_pointer_append(codes.pointer(key), static_cast<std::size_t>(j)),
-                             "expected a rule code -1, 0 or 1");
-      }
-      s.rules.codes[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)] = static_cast<std::int8_t>(code[static_cast<std::size_t>(j)]);
+  for (const int bbc : s.coding.bbcs()) {
+    if (s.coding.is_single()) {
+      s.rules.push_back(read_codes(codes, bbc, file));
+    } else {
+      io::JsonObjectReader of_bbc = codes.object("bbc" + std::to_string(bbc));
+      s.rules.push_back(read_codes(of_bbc, bbc, file));
+      of_bbc.finish();
     }
   }
   codes.finish();
-  (void)r.array("rules");  // the codes in words: derived, rewritten from the codes
+  (void)r.value("rules");  // the codes in words: derived, rewritten from the codes
   r.finish();
   return s;
 }

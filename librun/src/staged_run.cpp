@@ -23,7 +23,7 @@ std::string number(double v) {
   return text;
 }
 
-std::string log_row(std::size_t stage, int bbc, const pso::IterationRecord& r) {
+std::string log_row(std::size_t stage, const std::string& bbc, const pso::IterationRecord& r) {
   std::ostringstream row;
   row << stage << ',' << bbc << ',' << r.iteration << ',' << r.evaluations << ',' << r.cache_hits << ','
       << number(r.best) << ',' << number(r.mean) << ',' << number(r.diversity) << ',' << number(r.inertia) << '\n';
@@ -102,10 +102,16 @@ double StagedRun::elapsed_s() const {
 void StagedRun::start_stage() {
   const Stage& stage = experiment_.stages[stage_];
   const eval::Weights protected_weights = experiment_.evaluation ? experiment_.evaluation->weights : eval::Weights{};
-  objective_ = std::make_unique<StageObjective>(stage, table_, stage_worlds_[stage_], protected_worlds_,
-                                                protected_weights, experiment_.threads);
+  // Protected: the stage's own list of fields, or else the training and evaluation fields.
+  if (stage.protect.fields) {
+    objective_ = std::make_unique<StageObjective>(stage, table_, stage_worlds_[stage_], worlds_.get(*stage.protect.fields),
+                                                  stage.weights, experiment_.threads, /*protect_training=*/false);
+  } else {
+    objective_ = std::make_unique<StageObjective>(stage, table_, stage_worlds_[stage_], protected_worlds_,
+                                                  protected_weights, experiment_.threads);
+  }
   StageObjective* objective = objective_.get();
-  pso::Problem problem = stage_problem(stage.bbc, [objective](const Eigen::Ref<const Eigen::MatrixXd>& x,
+  pso::Problem problem = stage_problem(stage.coding, [objective](const Eigen::Ref<const Eigen::MatrixXd>& x,
                                                               Eigen::Ref<Eigen::VectorXd> f) { (*objective)(x, f); });
   const pso::Options options = swarm_options(stage, table_);
   if (resume_state_) {
@@ -122,10 +128,10 @@ const StepReport& StagedRun::step() {
   if (!swarm_) start_stage();
   const Stage& stage = experiment_.stages[stage_];
   const pso::IterationRecord& record = swarm_->step();
-  log_ += log_row(stage_, stage.bbc, record);
+  log_ += log_row(stage_, stage.coding.label(), record);
   report_.stage = stage_;
   report_.stage_count = experiment_.stages.size();
-  report_.bbc = stage.bbc;
+  report_.bbcs = stage.coding.label();
   report_.record = record;
   report_.stage_iterations = stage.swarm.stopping.max_iterations;
   report_.stage_evaluations = record.evaluations - stage_evaluations_at_start_;
@@ -141,8 +147,7 @@ void StagedRun::finish_stage() {
   const pso::Result result = swarm_->result();
   std::vector<int> codes(static_cast<std::size_t>(result.best_position.size()));
   for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = static_cast<int>(result.best_position(static_cast<Eigen::Index>(i)));
-  const cdb::BbcRules rules = cdb::bbc_rules_from_particle(stage.bbc, codes);
-  table_.bbcs[static_cast<std::size_t>(stage.bbc)] = rules;
+  table_ = stage.coding.decode(table_, codes);
   const cdb::Controller controller(table_);
   const auto scores = eval::evaluate_table(stage_worlds_[stage_], controller, stage.weights,
                                            batch_options(stage, experiment_.threads));
@@ -151,7 +156,8 @@ void StagedRun::finish_stage() {
   s.stage = stage_;
   s.name = stage.name;
   s.file = relative_path(stage.file, table_dir());
-  s.bbc = stage.bbc;
+  s.coding = stage.coding;
+  for (const int bbc : stage.coding.bbcs()) s.rules.push_back(table_.bbcs[static_cast<std::size_t>(bbc)]);
   s.seed = stage.seed;
   s.weights = stage.weights;
   for (std::size_t i = 0; i < scores.size(); ++i) {
@@ -164,7 +170,6 @@ void StagedRun::finish_stage() {
   s.cache_hits = result.cache_hits;
   s.iterations = result.records.size();
   s.stop_reason = result.stop_reason;
-  s.rules = rules;
   stages_done_.push_back(std::move(s));
 
   iterations_before_ += stage.swarm.stopping.max_iterations;

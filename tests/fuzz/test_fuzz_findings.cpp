@@ -59,7 +59,8 @@ nlohmann::json complete_summary() {
   psfc::run::StageSummary s;
   s.name = "s4";
   s.file = "s4.json";
-  s.bbc = 4;
+  s.coding = psfc::cdb::RuleCoding::single(4);
+  s.rules = {psfc::cdb::sfcr().bbcs[4]};
   s.evaluations = 12;
   s.cache_hits = 3;
   s.stop_reason = psfc::pso::StopReason::max_iterations;

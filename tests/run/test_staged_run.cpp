@@ -121,8 +121,8 @@ TEST_CASE("stage summaries are typed and agree with the table and its provenance
   REQUIRE(staged.run());
   const auto& done = staged.stages_done();
   REQUIRE(done.size() == 2);
-  CHECK(done[0].bbc == 4);
-  CHECK(done[1].bbc == 7);
+  CHECK(done[0].coding == cdb::RuleCoding::single(4));
+  CHECK(done[1].coding == cdb::RuleCoding::single(7));
   CHECK(done[0].seed == 5);
   CHECK(done[1].seed == 6);
   CHECK(done[0].fields.size() == 1);
@@ -130,8 +130,8 @@ TEST_CASE("stage summaries are typed and agree with the table and its provenance
   CHECK(done[0].iterations == 5);
   // The table holds each stage's codes; the provenance lists the summaries in their JSON form.
   const cdb::RuleTable& table = staged.result();
-  CHECK(table.bbcs[4] == done[0].rules);
-  CHECK(table.bbcs[7] == done[1].rules);
+  CHECK(table.bbcs[4] == done[0].rules.at(0));
+  CHECK(table.bbcs[7] == done[1].rules.at(0));
   CHECK(table.provenance["stages"][1] == run::to_json(done[1]));
   CHECK(table.provenance["evaluations"] == done[0].evaluations + done[1].evaluations);
   CHECK(staged.evaluations() == done[0].evaluations + done[1].evaluations);

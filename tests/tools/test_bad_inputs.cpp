@@ -438,7 +438,8 @@ TEST_CASE("a checkpoint's finished-stage summaries are checked when it is read",
   psfc::run::StageSummary summary;
   summary.name = "s";
   summary.file = "stage.json";
-  summary.bbc = 7;
+  summary.coding = psfc::cdb::RuleCoding::single(7);
+  summary.rules = {psfc::cdb::sfcr().bbcs[7]};
   summary.evaluations = 8;
   summary.stop_reason = psfc::pso::StopReason::max_iterations;
   const nlohmann::json good = psfc::run::to_json(summary);

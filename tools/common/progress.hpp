@@ -12,7 +12,7 @@ namespace psfc::tools {
 struct ProgressState {
   std::size_t stage = 0;             ///< 0-based stage index
   std::size_t stage_count = 1;       ///< stages in the run
-  int bbc = 0;                       ///< bbc being optimised
+  std::string bbcs;                  ///< bbcs being optimised ("7", "all")
   std::size_t iteration = 0;         ///< iterations done in this stage
   std::size_t iterations = 0;        ///< iteration limit of this stage
   double best = 0.0;                 ///< best objective so far
@@ -31,8 +31,8 @@ class Progress {
     if (!terminal_ && !last_of_stage && s.iteration != 1 && now - last_line_ < std::chrono::seconds(1)) return;
     last_line_ = now;
     char line[256];
-    std::snprintf(line, sizeof line, "stage %zu/%zu bbc%d %4zu/%-4zu best %.6f  %7.0f eval/s  left %s",
-                  s.stage + 1, s.stage_count, s.bbc, s.iteration, s.iterations, s.best,
+    std::snprintf(line, sizeof line, "stage %zu/%zu bbc%s %4zu/%-4zu best %.6f  %7.0f eval/s  left %s",
+                  s.stage + 1, s.stage_count, s.bbcs.c_str(), s.iteration, s.iterations, s.best,
                   s.evaluations_per_s, clock(s.seconds_left).c_str());
     if (terminal_) {
       const int width = 24;

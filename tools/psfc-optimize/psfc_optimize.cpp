@@ -71,11 +71,17 @@ std::string shell_quote(const std::string& s) {
 }
 
 void print_stage(const run::StageSummary& s, std::size_t stage_count, double stage_s) {
-  std::printf("stage %zu/%zu %s (bbc%d) on %zu fields: fitness %.6f (base %.6f, objective %.6f)\n", s.stage + 1,
-              stage_count, s.name.c_str(), s.bbc, s.fields.size(), s.terms.total, s.base_objective, s.objective);
+  std::printf("stage %zu/%zu %s (bbc%s) on %zu fields: fitness %.6f (base %.6f, objective %.6f)\n", s.stage + 1,
+              stage_count, s.name.c_str(), s.coding.label().c_str(), s.fields.size(), s.terms.total, s.base_objective,
+              s.objective);
   std::printf("  terms: time %.6f  way %.6f  coll %g  wall %.6f   (c1..c4 = %g %g %g %g)\n", s.terms.time, s.terms.way,
               s.terms.coll, s.terms.wall, s.weights.c1, s.weights.c2, s.weights.c3, s.weights.c4);
-  for (const std::string& rule : psfc::cdb::describe_bbc_rules(s.bbc, s.rules)) std::printf("  %s\n", rule.c_str());
+  for (std::size_t k = 0; k < s.rules.size(); ++k) {
+    for (const std::string& rule : psfc::cdb::describe_bbc_rules(s.coding.bbcs()[k], s.rules[k])) {
+      std::printf("  %s%s\n", s.coding.is_single() ? "" : ("bbc" + std::to_string(s.coding.bbcs()[k]) + ": ").c_str(),
+                  rule.c_str());
+    }
+  }
   std::printf("  %zu distinct evaluations, %zu cache hits, %zu iterations (%s), %.1f s\n", s.evaluations, s.cache_hits,
               s.iterations, std::string(psfc::pso::to_string(s.stop_reason)).c_str(), stage_s);
   std::fflush(stdout);
@@ -132,7 +138,7 @@ int optimize(const Args& args) {
     tools::ProgressState p;
     p.stage = r.stage;
     p.stage_count = r.stage_count;
-    p.bbc = r.bbc;
+    p.bbcs = r.bbcs;
     p.iteration = r.record.iteration;
     p.iterations = r.stage_iterations;
     p.best = r.record.best;

@@ -43,7 +43,7 @@ bool staged_run_works() {
   }
   const psfc::cdb::RuleTable& table = run.result();
   const bool ok = steps == 6 && run.stages_done().size() == 2 && table.provenance["stages"].size() == 2 &&
-                  table.bbcs[4] == run.stages_done()[1].rules;
+                  table.bbcs[4] == run.stages_done()[1].rules.at(0);
   std::cout << "psfc consumer: staged run " << (ok ? "ok" : "WRONG") << " (" << steps << " iterations, "
             << run.evaluations() << " evaluations)\n";
   fs::remove_all(dir);

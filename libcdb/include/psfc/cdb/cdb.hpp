@@ -22,4 +22,5 @@
 #include "psfc/cdb/memberships.hpp"
 #include "psfc/cdb/percept.hpp"
 #include "psfc/cdb/rule_codes.hpp"
+#include "psfc/cdb/rule_coding.hpp"
 #include "psfc/cdb/rule_table.hpp"

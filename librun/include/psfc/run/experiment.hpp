@@ -9,12 +9,14 @@
 //
 // A single-bbc experiment file:
 //   {"format": "psfc-experiment", "version": 1, "name": "bbc7", "description": "...",
-//    "bbc": 7, "fields": ["fields/field05.json", ...],          (relative to the experiment file)
+//    "bbc": 7, "fields": ["fields/field05.json", ...],          (relative to the experiment file;
+//                                                               "bbcs": "all" searches all eight)
 //    "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1},
 //    "base": "sfcr",                                            (or a rule-table path, relative
 //                                                               to the experiment file)
 //    "swarm": {"swarm_size": 20, "max_iterations": 15, ...},     (libpso's options, see stage_swarm_defaults)
 //    "protect": {"penalty": 100},                                (see Protection)
+//    "objective": {"aggregate": "sum"},                          (see Objective)
 //    "seed": 1, "threads": 2, "sonar_noise_std_m": 0.0,        (threads: >= 1, absent = all cores)
 //    "output": {"table": "results/bbc7.json", "log": "results/bbc7-log.csv"}}
 // A staged file replaces bbc/fields/weights/swarm/protect/sonar_noise_std_m by
@@ -34,6 +36,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "psfc/cdb/rule_coding.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/fitness.hpp"
 #include "psfc/pso/options.hpp"
@@ -58,16 +61,42 @@ inline constexpr int kExperimentVersion = 1;
 /// field's fitness under the stage's base table. Training fields are protected with the stage
 /// weights, the experiment's evaluation fields (staged experiments) with the evaluation
 /// weights. With seed_base the base is in the swarm, so the result never scores worse than it.
+/// With "fields", exactly those fields are protected (with the stage's weights) and the
+/// training fields are not: e.g. the hand-made fields of Table II while the training set is
+/// generated.
 struct Protection {
   double penalty = 100.0;  ///< "penalty": per unit of fitness lost on a protected field; 0 = off
+  std::optional<std::vector<std::filesystem::path>> fields;  ///< "fields": the protected fields instead
 };
 
-/// One bbc's optimisation.
+/// How a stage scores a candidate on its training fields ("objective"; see stage_objective.hpp).
+/// The default is SPEC §6's: eq. 5 summed over the fields.
+struct Objective {
+  enum class Aggregate {
+    sum,   ///< Σ f over the training fields
+    tail,  ///< Σ f + tail_weight · n · (mean of the worst tail_fraction of the fields): risk-averse
+  };
+  Aggregate aggregate = Aggregate::sum;  ///< "aggregate": "sum" or "tail"
+  double tail_fraction = 0.1;      ///< "tail_fraction": the share of fields in the tail, (0, 1]
+  double tail_weight = 1.0;        ///< "tail_weight": λ of the tail term, >= 0
+  double unreached_penalty = 0.0;  ///< "unreached_penalty": added per training target not reached, >= 0
+  double code_penalty = 0.0;       ///< "code_penalty": added per code differing from the base table's (a prior toward it), >= 0
+  [[nodiscard]] bool is_default() const noexcept {
+    return aggregate == Aggregate::sum && unreached_penalty == 0.0 && code_penalty == 0.0;
+  }
+};
+
+/// One bbc's optimisation, or several bbcs' at once.
 struct Stage {
   std::string name;                               ///< "name"
   std::string description;                        ///< "description"
   std::filesystem::path file;                     ///< the stage's experiment file
-  int bbc = 7;                                    ///< "bbc": 0..7
+  int bbc = 7;                                    ///< "bbc": 0..7; -1 for a stage of several bbcs
+  /// The codes the stage searches: "bbc": N (that bbc's particle), or "bbcs": [..] or "all"
+  /// (their particles one after the other, judged on the whole table at once).
+  cdb::RuleCoding coding = cdb::RuleCoding::single(7);
+  Objective objective;                            ///< "objective"
+  std::size_t noise_repeats = 1;                  ///< "noise_repeats": each training field under this many noise draws (with sonar_noise_std_m > 0)
   std::vector<std::filesystem::path> field_files; ///< "fields", resolved against `file`
   Weights weights;                                ///< "weights": c1..c4 of eq. 5
   pso::Options swarm = stage_swarm_defaults();    ///< "swarm" (its seed and initial positions: see swarm_options)

@@ -1,13 +1,19 @@
-// The objective of one stage of an experiment: libpso's batch fitness for one bbc's codes,
-// built on psfc::eval::BatchEvaluator (see experiment.hpp Protection):
+// The objective of one stage of an experiment: libpso's batch fitness for the stage's codes
+// (one bbc's, or several bbcs' at once), built on psfc::eval::BatchEvaluator:
 //
-//   objective = Σ_training f + penalty · ( Σ_training max(0, f − f_base)
-//                                         + Σ_protected max(0, f_eval − f_eval,base) )
+//   objective = A(f_1 .. f_n) + unreached_penalty · Σ_training (targets not reached)
+//             + code_penalty · (codes differing from the base table's)
+//             + penalty · ( Σ_training max(0, f − f_base)    [unless protect.fields is given]
+//                         + Σ_protected max(0, f_p − f_p,base) )
 //
-// Exactness shortcut: a field whose base rollout never enters the stage's bbc drives the same
-// trajectory whatever that bbc's codes are (the controller reads only the active bbc's rules),
-// so its fitness is the base value and it is not rolled out again. Without sonar noise this is
-// exact to the bit; with noise (keyed by rollout) every field is rolled out.
+// with A the sum of eq. 5 over the training fields (the default), or the sum plus tail_weight ×
+// n × the mean of the worst tail_fraction of them (Objective in experiment.hpp). A training field
+// repeated under noise_repeats sonar-noise draws counts once per draw.
+//
+// Exactness shortcut: a field whose base rollout never enters one of the stage's bbcs drives the
+// same trajectory whatever those bbcs' codes are (the controller reads only the active bbc's
+// rules), so its fitness is the base value and it is not rolled out again. Without sonar noise
+// this is exact to the bit; with noise (keyed by rollout) every field is rolled out.
 #pragma once
 
 #include <filesystem>
@@ -20,6 +26,7 @@
 
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/batch.hpp"
+#include "psfc/cdb/rule_coding.hpp"
 #include "psfc/eval/field.hpp"
 #include "psfc/pso/problem.hpp"
 #include "psfc/run/experiment.hpp"
@@ -41,16 +48,20 @@ class WorldCache {
 /// Batch options of a stage: threads, sonar noise (seeded by the stage seed).
 eval::BatchOptions batch_options(const Stage& stage, int threads);
 
-/// The search space of a stage: the bbc's particle, particle_length(bbc) codes in {-1, 0, 1}
-/// (SPEC §4.3), scored by `fitness`.
-pso::Problem stage_problem(int bbc, pso::BatchFitness fitness);
+/// The search space of a stage: the coding's codes in {-1, 0, 1} (SPEC §4.3: one bbc's particle,
+/// or several bbcs' one after the other), scored by `fitness`.
+pso::Problem stage_problem(const cdb::RuleCoding& coding, pso::BatchFitness fitness);
+inline pso::Problem stage_problem(int bbc, pso::BatchFitness fitness) {
+  return stage_problem(cdb::RuleCoding::single(bbc), std::move(fitness));
+}
 
 class StageObjective {
  public:
-  /// `protected_worlds` (may be empty) are judged with `protected_weights`.
+  /// `protected_worlds` (may be empty) are judged with `protected_weights`; the training fields
+  /// are protected too unless `protect_training` is false.
   StageObjective(const Stage& stage, const cdb::RuleTable& base,
                  const std::vector<WorldPtr>& training, const std::vector<WorldPtr>& protected_worlds,
-                 const eval::Weights& protected_weights, int threads);
+                 const eval::Weights& protected_weights, int threads, bool protect_training = true);
 
   /// libpso's batch signature (psfc::pso::BatchFitness).
   void operator()(const Eigen::Ref<const Eigen::MatrixXd>& positions,
@@ -68,12 +79,17 @@ class StageObjective {
     std::vector<double> base;                         // base fitness per rolled-out world
   };
   double penalty_ = 0.0;
+  bool protect_training_ = true;
+  Objective objective_;
+  std::vector<int> base_codes_;                // for the code penalty
   std::vector<double> training_base_all_;      // base fitness per training world (all)
+  std::vector<double> training_base_unreached_;  // base's targets not reached per training world
   std::vector<std::size_t> training_index_;    // training worlds rolled out
   std::vector<std::size_t> protected_index_;   // protected worlds rolled out
   Part training_, protected_;
   double base_objective_ = 0.0;
-  mutable Eigen::MatrixXd training_scratch_, protected_scratch_;
+  mutable Eigen::MatrixXd training_scratch_, training_unreached_, protected_scratch_;
+  mutable std::vector<double> values_;  // one row's training values, for the tail aggregate
 };
 
 }  // namespace psfc::run

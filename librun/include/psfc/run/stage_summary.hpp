@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/rule_codes.hpp"
+#include "psfc/cdb/rule_coding.hpp"
 #include "psfc/eval/fitness.hpp"
 #include "psfc/pso/record.hpp"
 
@@ -27,7 +28,8 @@ struct StageSummary {
   std::size_t stage = 0;       ///< 0-based index in the experiment
   std::string name;            ///< the stage's "name"
   std::string file;            ///< the stage's experiment file, relative to the table's folder
-  int bbc = 0;                 ///< the bbc it optimised
+  /// The bbcs it optimised (one, or several at once).
+  cdb::RuleCoding coding = cdb::RuleCoding::single(0);
   std::uint64_t seed = 0;      ///< its swarm's seed
   eval::Weights weights;       ///< its c1..c4
   std::vector<FieldFitness> fields;  ///< its training fields, in order
@@ -38,12 +40,15 @@ struct StageSummary {
   std::size_t cache_hits = 0;  ///< particles answered by the cache
   std::size_t iterations = 0;  ///< iterations run
   pso::StopReason stop_reason = pso::StopReason::running;  ///< why the swarm stopped
-  cdb::BbcRules rules;         ///< the codes found (the active behaviours' codes matter)
+  /// The codes found, one entry per bbc of the coding, in its order (the active behaviours'
+  /// codes matter).
+  std::vector<cdb::BbcRules> rules;
 };
 
 /// The provenance form: {"stage", "name", "file", "bbc", "seed", "weights", "fields", "fitness",
 /// "terms", "objective", "base_objective", "evaluations", "cache_hits", "iterations",
-/// "stop_reason", "codes" (per active behaviour), "rules" (in words)}.
+/// "stop_reason", "codes" (per active behaviour), "rules" (in words)}. A stage of several bbcs
+/// has "bbcs" instead of "bbc", and "codes" and "rules" per bbc ("bbc0": {...}, ...).
 [[nodiscard]] nlohmann::json to_json(const StageSummary& summary);
 /// Reads that form back (a checkpoint's finished stages); every fault is an io::InputError at
 /// `pointer` in `file`.

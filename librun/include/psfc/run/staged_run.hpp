@@ -37,7 +37,7 @@ namespace psfc::run {
 struct StepReport {
   std::size_t stage = 0;             ///< 0-based index of the stage the iteration belongs to
   std::size_t stage_count = 0;       ///< stages in the experiment
-  int bbc = 0;                       ///< the bbc being optimised
+  std::string bbcs;                  ///< the bbcs being optimised: "7", "all", "3+7" (cdb::RuleCoding::label)
   pso::IterationRecord record;       ///< the swarm's record of the iteration
   std::size_t stage_iterations = 0;  ///< the stage's iteration limit
   std::size_t stage_evaluations = 0; ///< distinct evaluations of this stage in this process
