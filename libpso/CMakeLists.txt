@@ -1,12 +1,25 @@
 # libpso: a generic particle swarm (SPEC §5), no robot knowledge.
 add_library(psfc_pso
+  src/diversity.cpp
+  src/evaluation.cpp
   src/exhaustive.cpp
+  src/fitness_cache.cpp
+  src/learning.cpp
+  src/local_search.cpp
+  src/mutation.cpp
   src/names.cpp
+  src/options_check.cpp
   src/options_json.cpp
+  src/particles.cpp
   src/problem.cpp
+  src/search_box.cpp
   src/state.cpp
   src/state_json.cpp
-  src/swarm.cpp)
+  src/stopping.cpp
+  src/swarm.cpp
+  src/topology.cpp
+  src/velocity.cpp
+  src/velocity_move.cpp)
 add_library(psfc::pso ALIAS psfc_pso)
 set_target_properties(psfc_pso PROPERTIES EXPORT_NAME pso OUTPUT_NAME psfc_pso)
 target_include_directories(psfc_pso PUBLIC

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -36,32 +37,16 @@ void CodeMemo::operator()(const Eigen::Ref<const Eigen::MatrixXd>& codes, Eigen:
     computed_ += static_cast<std::size_t>(codes.rows());
     return;
   }
-  std::vector<Eigen::Index> misses;
-  std::vector<std::uint64_t> keys(static_cast<std::size_t>(codes.rows()));
-  for (Eigen::Index r = 0; r < codes.rows(); ++r) {
-    const std::uint64_t key = keys[static_cast<std::size_t>(r)] = code_index(codes.row(r));
-    if (!table_.empty()) {
-      fitness(r) = table_.at(key);
-      ++looked_up_;
-    } else if (const auto it = known_.find(key); it != known_.end()) {
-      fitness(r) = it->second;
-      ++looked_up_;
-    } else {
-      misses.push_back(r);
-    }
+  if (!table_.empty()) {
+    for (Eigen::Index r = 0; r < codes.rows(); ++r) fitness(r) = table_.at(code_index(codes.row(r)));
+    looked_up_ += static_cast<std::size_t>(codes.rows());
+    return;
   }
-  if (misses.empty()) return;
-  const auto m = static_cast<Eigen::Index>(misses.size());
-  miss_rows_.resize(m, codes.cols());
-  miss_fitness_.resize(m);
-  for (Eigen::Index k = 0; k < m; ++k) miss_rows_.row(k) = codes.row(misses[static_cast<std::size_t>(k)]);
-  objective_(miss_rows_, miss_fitness_);
-  computed_ += misses.size();
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Eigen::Index r = misses[static_cast<std::size_t>(k)];
-    fitness(r) = miss_fitness_(k);
-    known_.emplace(keys[static_cast<std::size_t>(r)], miss_fitness_(k));
-  }
+  for (Eigen::Index r = 0; r < codes.rows(); ++r) (void)code_index(codes.row(r));  // only -1, 0, 1
+  if (!known_) known_.emplace(static_cast<std::size_t>(codes.cols()));
+  const pso::FitnessCache::Counts counts = known_->evaluate(objective_, codes, fitness);
+  computed_ += counts.evaluated;
+  looked_up_ += counts.hits;
 }
 
 // --- one run's bookkeeping -------------------------------------------------------------------

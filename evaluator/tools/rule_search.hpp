@@ -14,12 +14,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlopt.hpp>
 
+#include "psfc/pso/fitness_cache.hpp"
 #include "psfc/pso/options.hpp"
 #include "psfc/pso/problem.hpp"
 
@@ -32,9 +32,10 @@ using CodeRow = Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;  
 [[nodiscard]] std::uint64_t code_index(const CodeRow& codes);
 
 /// A memo in front of an objective: code vector -> value, shared by every run of one
-/// invocation. Exact only when the objective is a pure function of the codes (rollouts without
-/// sonar noise); with noise a value can depend on the row's position in the batch, so the memo
-/// must be off (`enabled` false: every row goes to the objective).
+/// invocation (pso::FitnessCache: rows already known are looked up, the new distinct ones
+/// scored in one batch call). Exact only when the objective is a pure function of the codes
+/// (rollouts without sonar noise); with noise a value can depend on the row's position in the
+/// batch, so the memo must be off (`enabled` false: every row goes to the objective).
 class CodeMemo {
  public:
   CodeMemo(pso::BatchFitness objective, bool enabled);
@@ -53,11 +54,9 @@ class CodeMemo {
  private:
   pso::BatchFitness objective_;
   bool enabled_;
-  std::vector<double> table_;  // preloaded exhaustive values (empty = none)
-  std::unordered_map<std::uint64_t, double> known_;
+  std::vector<double> table_;                // preloaded exhaustive values (empty = none)
+  std::optional<pso::FitnessCache> known_;   // sized by the first batch's code count
   std::size_t computed_ = 0, looked_up_ = 0;
-  Eigen::MatrixXd miss_rows_;  // scratch
-  Eigen::VectorXd miss_fitness_;
 };
 
 /// What one run searches.

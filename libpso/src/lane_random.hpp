@@ -10,11 +10,9 @@
 #include <bit>
 #include <cstdint>
 
-namespace psfc::pso::detail {
+#include "two_lanes.hpp"
 
-using U64x2 = std::uint64_t __attribute__((vector_size(16)));
-using I64x2 = std::int64_t __attribute__((vector_size(16)));
-using F64x2 = double __attribute__((vector_size(16)));
+namespace psfc::pso::detail {
 
 class LaneRandom {
  public:

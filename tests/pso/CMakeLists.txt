@@ -11,7 +11,8 @@ add_executable(test-pso
   test_record.cpp
   test_mutation.cpp
   test_local_search.cpp
-  test_options_json.cpp)
+  test_options_json.cpp
+  test_fitness_cache.cpp)
 target_link_libraries(test-pso PRIVATE psfc::pso Catch2::Catch2WithMain OpenMP::OpenMP_CXX)
 catch_discover_tests(test-pso TEST_PREFIX "pso/")
 

@@ -1,5 +1,12 @@
 #pragma once
-// How the swarm searches: every setting is a named field with its default (SPEC §5).
+// How the swarm searches: every setting is a named field with its default (SPEC §5). As JSON:
+// options_json.hpp; the names of the enums' values: names.hpp.
+//
+//   pso::Options o;                                   // the defaults below
+//   o.velocity = pso::VelocityRule::inertia;
+//   o.inertia = pso::InertiaSchedule::sigmoid;         // needs a horizon:
+//   o.stopping.max_iterations = 600;
+//   o.local_search_stall = 3;                          // integer problems: polish the best
 
 #include <cstddef>
 #include <cstdint>
@@ -32,9 +39,9 @@ enum class VelocityRule {
   /// iterations draws new exemplars. w falls linearly from inertia_start to inertia_end over the
   /// horizon K (CLPSO's 0.9 → 0.4), or is χ = 0.7298 when the run has no iteration or evaluation
   /// limit. c1 = 1.49445 (CLPSO's c); c2 = 1.0 towards l, the informants' best of the topology
-  /// as in the other rules (measured: 0, 0.5, 1.0, 1.49445, 2.0; 1.0 best on seeds 1..10 and
-  /// 11..30). `social` = 0 gives CLPSO as published, which learns only from exemplars: on the
-  /// benchmark it converged too slowly in 30-D at 50,000 evaluations (sphere 2.2, Ackley 2.2).
+  /// as in the other rules: without it (`social` = 0, CLPSO as published) the swarm learns only
+  /// from exemplars and converges too slowly in 30-D (c2 chosen by measurement:
+  /// results/baseline-functions.md).
   comprehensive_learning,
 };
 
@@ -89,16 +96,11 @@ struct Stopping {
                                      ///< 0 = off
 };
 
-/// All settings of a run. The defaults are the continuous setting chosen by measurement
-/// (`psfc-baseline functions`, results/baseline-functions.md): comprehensive learning with the
-/// social term and the von Neumann topology, velocity clamp 0.2 of the range. Against the
-/// previous default (constriction, von Neumann, same clamp) it finds Rastrigin 10-D's optimum
-/// (median 0 instead of 5.0 over seeds 1..10) and reaches Ackley 30-D's (0 instead of 1.7e-7),
-/// and takes Rastrigin 30-D from 49 to about 16, at the same cost on sphere, Griewank and
-/// Rosenbrock; pure CLPSO (social = 0) and the global-best, ring and adaptive random topologies
-/// were worse, the choice was checked on seeds 11..30 too. Nothing is tuned per function. For
-/// integer codes the inertia rule with the sigmoid schedule is more reliable (the robot
-/// optimiser sets that itself).
+/// All settings of a run. The defaults are one setting for continuous problems, not tuned per
+/// function: comprehensive learning with the social term, the von Neumann topology and a
+/// velocity clamp of 0.2 of the range (results/baseline-functions.md). For integer problems the
+/// inertia rule with the sigmoid schedule is the more reliable choice, with local search and
+/// mutation (results/baseline-rules.md); both integer steps are off by default.
 struct Options {
   std::size_t swarm_size = 40;                          ///< particles
   VelocityRule velocity = VelocityRule::comprehensive_learning;  ///< velocity update rule
@@ -122,28 +124,25 @@ struct Options {
   double learning_probability_max = 0.5;
   Topology topology = Topology::von_neumann;  ///< informant links
   std::size_t informants = 3;  ///< adaptive_random: particles each particle informs (K)
-  /// Velocity limit per dimension as a fraction of that dimension's range (default 0.2, the
-  /// brief's 0.5 measured worse); ≤ 0 = no clamp.
+  /// Velocity limit per dimension as a fraction of that dimension's range (0.2 by measurement);
+  /// ≤ 0 = no clamp.
   double velocity_clamp = 0.2;
   BoundHandling bounds = BoundHandling::absorb;  ///< what a coordinate out of its box does
   Stopping stopping;                             ///< when the run ends
   std::uint64_t seed = 0;                        ///< fixes the whole run (any thread count)
   /// Positions (in problem units, one value per dimension, inside the bounds; integers for
-  /// integer dimensions) given to the first particles instead of random ones, e.g. a known rule
-  /// set, so the result is never worse than it (SPEC §5).
+  /// integer dimensions) given to the first particles instead of random ones, e.g. a known good
+  /// point, so the result is never worse than it (SPEC §5).
   std::vector<std::vector<double>> initial_positions;
   /// Mutation (turbulence) of integer dimensions, per coordinate per iteration, in [0, 1]; 0 = off
   /// (the default: no draw is made, every run is bit-identical to one without the option).
   /// After each move, every integer coordinate of every particle is, with this probability,
   /// reset to a different value of its range drawn uniformly (the centre of that value's
   /// basin) and its velocity component zeroed; continuous dimensions are never mutated. Draws
-  /// come from the swarm's generator in particle and dimension order, after the move. Not in
-  /// SPEC §5: added for the integer rule search (issue 6), where the plain swarm settles in
-  /// whichever basin its particles first agree on; ESCH, which keeps mutating codes, did better.
-  /// Off by default here (libpso is generic); the shipped robot experiments turn it on (0.05,
-  /// personal_best) together with local_search_stall = 3: see there for what the pair measured.
-  /// Alone, on bbc7 (`psfc-baseline rules`, budget 2,950), p = 0.05 with personal_best lowers the
-  /// median from 8.628 to 8.073 on seeds 1..10 but not on seeds 11..20 (8.660 against 8.661).
+  /// come from the swarm's generator in particle and dimension order, after the move. Why: on
+  /// integer problems the plain swarm settles in whichever basin its particles first agree on;
+  /// mutating keeps it trying single-value changes of the vectors it holds, as an evolution
+  /// strategy does. Not in SPEC §5; measured with local_search_stall in results/baseline-rules.md.
   double mutation_probability = 0.0;
   MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
   /// Local search on the swarm's best (a memetic step; all-integer problems only), 0 = off (the
@@ -156,15 +155,9 @@ struct Options {
   /// in the next iteration; when no neighbour is better, the best is a local optimum and the
   /// swarm moves again until it finds a new best and that stalls in turn. A local-search
   /// iteration counts as an iteration (records, limits, the inertia schedule) with inertia 0.
-  /// Not in SPEC §5: added for the integer rule search (issue 6), where rounding makes the
-  /// fitness flat between codes and the swarm rarely tries the single-code changes that finish a
-  /// search. Measured with mutation 0.05 (personal_best) on the robot objective
-  /// (`psfc-baseline rules`, budget 2,950 distinct evaluations; results/baseline-rules.md): the
-  /// bbc7 median falls from 8.628 to 7.882 on seeds 1..10 and from 8.661 to 8.197 on seeds
-  /// 11..20, bbc3 reaches its best known value in 8 of 10 seeds, and bbc1, bbc2 and bbc4 keep
-  /// their exhaustive optimum in 10 of 10. Stalls of 1, 2, 5 and 10 iterations, mutation 0.03 to
-  /// 0.15 and a second ring of two-code changes (760 vectors on bbc7: too much of the budget)
-  /// were no better on bbc7 over seeds 1..20.
+  /// Why: rounding makes the fitness flat between integer values, and the swarm rarely tries
+  /// the single-value changes that finish a search. Not in SPEC §5; measured with mutation in
+  /// results/baseline-rules.md.
   std::size_t local_search_stall = 0;
   /// Fitness cache for all-integer problems: a particle decoding to an already evaluated vector
   /// is not evaluated again. Ignored when any dimension is continuous.

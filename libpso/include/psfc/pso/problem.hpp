@@ -15,7 +15,7 @@ namespace psfc::pso {
 /// How a dimension is searched.
 enum class VariableKind {
   continuous,  ///< any real value in [lower, upper]
-  integer,     ///< the integers lower, lower+1, ..., upper (e.g. rule codes -1, 0, 1)
+  integer,     ///< the integers lower, lower+1, ..., upper (e.g. the codes -1, 0, 1)
 };
 
 /// One dimension of the search space.

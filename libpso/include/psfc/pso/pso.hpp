@@ -14,8 +14,9 @@
 //   pso::Result result = pso::minimize(problem, options);
 //   // result.best_position, result.best_fitness, result.records, to_string(result.stop_reason)
 //
-// Integer problems (e.g. rule codes in {-1, 0, 1}): pso::Problem::integer(20, -1, 1, fn); the
-// batch function then sees exact integers and each distinct vector is evaluated once (cache).
+// Integer problems (e.g. codes in {-1, 0, 1}): pso::Problem::integer(20, -1, 1, fn); the
+// batch function then sees exact integers and each distinct vector is evaluated once (the
+// cache, pso::FitnessCache, which also serves any other batch scoring of integer vectors).
 // To checkpoint: pso::Swarm swarm(problem, options); swarm.step(); ... swarm.state_json(), and
 // later pso::Swarm::from_state(problem, options, json).run() continues bit for bit.
 // Options as JSON (flat, keys named as the fields): pso::to_json(options) and
@@ -24,6 +25,7 @@
 // batches and returns the optimum, the first point reaching it and how many share it.
 
 #include "psfc/pso/exhaustive.hpp"
+#include "psfc/pso/fitness_cache.hpp"
 #include "psfc/pso/names.hpp"
 #include "psfc/pso/options.hpp"
 #include "psfc/pso/options_json.hpp"
