@@ -10,6 +10,7 @@ add_library(psfc_eval
   src/geometry.cpp
   src/kinematics.cpp
   src/noise.cpp
+  src/planner.cpp
   src/raycast_grid.cpp
   src/sector_table.cpp
   src/sonar.cpp)
