@@ -7,6 +7,13 @@ add_library(psfc_eval
   src/rollout.cpp
   src/collision.cpp
   src/field_geometry.cpp
+  src/generator.cpp
+  src/generator_corridor.cpp
+  src/generator_layout.cpp
+  src/generator_office.cpp
+  src/generator_pillars.cpp
+  src/generator_rooms.cpp
+  src/generator_traps.cpp
   src/geometry.cpp
   src/kinematics.cpp
   src/noise.cpp

@@ -4,6 +4,7 @@ add_executable(test-eval
   test_batch.cpp
   test_collision.cpp
   test_field.cpp
+  test_generator.cpp
   test_planner.cpp
   test_rollout.cpp
   test_shipped_fields.cpp
