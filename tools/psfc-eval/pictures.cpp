@@ -14,10 +14,6 @@
 namespace psfc::tools {
 namespace {
 
-struct Rgb {
-  double r, g, b;
-};
-
 // Tableau 10: distinct on screen and in print, bbc0 (goal alone) a calm grey.
 constexpr std::array<Rgb, 8> kBbcColours = {{{0.50, 0.50, 0.50},
                                              {0.12, 0.47, 0.71},
@@ -37,13 +33,11 @@ constexpr std::array<Rgb, 4> kBehaviourColours = {{{0.84, 0.15, 0.16},   // obs
                                                    {0.12, 0.47, 0.71},   // rwall
                                                    {0.17, 0.63, 0.17}}};  // goal
 
-using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+}  // namespace
 
-void colour(cairo_t* cr, const Rgb& c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+void colour(cairo_t* cr, const Rgb& c, double alpha) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool bold = false,
-          bool right = false) {
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool bold, bool right) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
@@ -56,39 +50,33 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, bo
   cairo_show_text(cr, s.c_str());
 }
 
-void write_png(cairo_surface_t* surface, const std::filesystem::path& png) {
-  cairo_surface_flush(surface);
-  if (cairo_surface_write_to_png(surface, png.c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(png.string() + ": cairo could not write the PNG");
-  }
-}
-
 std::string format(const char* f, double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, f, v);
   return buffer;
 }
 
-}  // namespace
+Canvas::Canvas(int width_px, int height_px)
+    : surface_(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px), &cairo_surface_destroy),
+      context_(cairo_create(surface_.get()), &cairo_destroy) {
+  cairo_set_source_rgb(cr(), 1, 1, 1);
+  cairo_paint(cr());
+}
 
-void draw_field_picture(const eval::Field& field, const eval::Recording& recording,
-                        const eval::FitnessTerms& terms, const std::string& title,
-                        const std::filesystem::path& png) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kFieldPictureWidth, kFieldPictureHeight),
-                  &cairo_surface_destroy);
-  Context context(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+void Canvas::write_png(const std::filesystem::path& png) {
+  cairo_surface_flush(surface_.get());
+  if (cairo_surface_write_to_png(surface_.get(), png.c_str()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(png.string() + ": cairo could not write the PNG");
+  }
+}
 
-  const double left = 50, top = 60, side = 600;
-  const double scale = side / std::max(field.width_m, field.height_m);
-  auto px = [&](double x_m) { return left + x_m * scale; };
-  auto py = [&](double y_m) { return top + side - y_m * scale; };
+FieldView::FieldView(const eval::Field& field, double left, double top, double side)
+    : left_px(left), top_px(top), side_px(side), scale_px_per_m(side / std::max(field.width_m, field.height_m)) {}
 
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, left, 30, title, 18, true);
-  text(cr, left, 50, field.description, 11);
+void draw_field_layout(cairo_t* cr, const eval::Field& field, const FieldView& view) {
+  const double scale = view.scale_px_per_m;
+  auto px = [&](double x_m) { return view.px(x_m); };
+  auto py = [&](double y_m) { return view.py(y_m); };
 
   // Floor with a 1 m grid.
   cairo_set_source_rgb(cr, 0.975, 0.975, 0.965);
@@ -149,6 +137,36 @@ void draw_field_picture(const eval::Field& field, const eval::Recording& recordi
     cairo_stroke(cr);
     text(cr, px(t.x_m) + 9, py(t.y_m) - 7, format("T%.0f", static_cast<double>(i + 1)), 12, true);
   }
+}
+
+void draw_robot(cairo_t* cr, const FieldView& view, const eval::Pose& p, const Rgb& c) {
+  const double r = 0.20 * view.scale_px_per_m;
+  colour(cr, c, 0.35);
+  cairo_arc(cr, view.px(p.x_m), view.py(p.y_m), r, 0, 2 * M_PI);
+  cairo_fill_preserve(cr);
+  colour(cr, c);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+  cairo_move_to(cr, view.px(p.x_m), view.py(p.y_m));
+  cairo_line_to(cr, view.px(p.x_m + 0.32 * std::cos(p.heading_rad)), view.py(p.y_m + 0.32 * std::sin(p.heading_rad)));
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+}
+
+void draw_field_picture(const eval::Field& field, const eval::Recording& recording,
+                        const eval::FitnessTerms& terms, const std::string& title,
+                        const std::filesystem::path& png) {
+  Canvas canvas(kFieldPictureWidth, kFieldPictureHeight);
+  cairo_t* cr = canvas.cr();
+  const FieldView view(field, 50, 60, 600);
+  const double left = view.left_px, top = view.top_px, side = view.side_px;
+  auto px = [&](double x_m) { return view.px(x_m); };
+  auto py = [&](double y_m) { return view.py(y_m); };
+
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text(cr, left, 30, title, 18, true);
+  text(cr, left, 50, field.description, 11);
+  draw_field_layout(cr, field, view);
 
   // Trajectory, one segment per step in the colour of the step's bbc.
   cairo_set_line_width(cr, 3.0);
@@ -171,21 +189,8 @@ void draw_field_picture(const eval::Field& field, const eval::Recording& recordi
   }
 
   // The robot body at the start and at the end, with its heading.
-  auto robot = [&](const eval::Pose& p, const Rgb& c) {
-    const double r = 0.20 * scale;
-    colour(cr, c, 0.35);
-    cairo_arc(cr, px(p.x_m), py(p.y_m), r, 0, 2 * M_PI);
-    cairo_fill_preserve(cr);
-    colour(cr, c);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-    cairo_move_to(cr, px(p.x_m), py(p.y_m));
-    cairo_line_to(cr, px(p.x_m + 0.32 * std::cos(p.heading_rad)), py(p.y_m + 0.32 * std::sin(p.heading_rad)));
-    cairo_set_line_width(cr, 2.0);
-    cairo_stroke(cr);
-  };
-  robot(field.start, {0.1, 0.3, 0.8});
-  if (!steps.empty()) robot(steps.back().pose, {0.1, 0.1, 0.1});
+  draw_robot(cr, view, field.start, {0.1, 0.3, 0.8});
+  if (!steps.empty()) draw_robot(cr, view, steps.back().pose, {0.1, 0.1, 0.1});
 
   // Legend and result on the right.
   const double lx = left + side + 25;
@@ -225,17 +230,13 @@ void draw_field_picture(const eval::Field& field, const eval::Recording& recordi
   text(cr, lx, ly, "wall  " + format("%.4f", terms.wall) + " m\u00B2s", 12);
   ly += 18;
   text(cr, lx, ly, format("%.1f s driven", steps.empty() ? 0.0 : steps.back().t_s), 12);
-  write_png(surface.get(), png);
+  canvas.write_png(png);
 }
 
 void draw_weights_picture(const eval::Field& field, const eval::Recording& recording,
                           const std::string& title, const std::filesystem::path& png) {
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kWeightsPictureWidth, kWeightsPictureHeight),
-                  &cairo_surface_destroy);
-  Context context(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  Canvas canvas(kWeightsPictureWidth, kWeightsPictureHeight);
+  cairo_t* cr = canvas.cr();
   const auto& steps = recording.steps;
   const double left = 90, right = kWeightsPictureWidth - 30, top = 70;
   const double strip = 22, lane = 90, gap = 14;
@@ -319,7 +320,7 @@ void draw_weights_picture(const eval::Field& field, const eval::Recording& recor
     text(cr, px(t) - 6, axis + 18, format("%g", t), 10);
   }
   text(cr, right, axis + 32, "time [s]", 11, false, true);
-  write_png(surface.get(), png);
+  canvas.write_png(png);
 }
 
 }  // namespace psfc::tools
