@@ -151,6 +151,23 @@ TEST_CASE("planner: round a wall end the length is within 1.5 % of the tangents-
   }
 }
 
+TEST_CASE("planner: round a box (field11's second leg) within 1 % of the tangents, arcs and side, never below", "[planner]") {
+  // From (8, 2) to (8, 8) past the 1 m box [7.5, 8.5] x [4.5, 5.5] straddling the line: the
+  // shortest way keeps r from the box, touching the circles about two corners of one side.
+  auto optimum = [](double r) {
+    const double dx = 0.5, dy = 2.5, d = std::sqrt(dx * dx + dy * dy);
+    const double gamma = std::atan2(dy, dx);
+    return 2.0 * (std::sqrt(d * d - r * r) + r * (std::numbers::pi / 2.0 - gamma + std::asin(r / d))) + 1.0;
+  };
+  Field f = open_floor({8.0, 2.0}, {{8.0, 8.0}});
+  f.obstacles = {{{7.5, 4.5}, {8.5, 4.5}, {8.5, 5.5}, {7.5, 5.5}}};
+  const PlanResult plan = plan_route(f);
+  REQUIRE(plan.solvable);
+  const double h = plan.cell_m * std::sqrt(2.0) / 2.0;
+  CHECK(plan.leg_length_m[0] >= optimum(plan.inflation_m - h));
+  CHECK(plan.leg_length_m[0] <= 1.01 * optimum(plan.inflation_m));
+}
+
 TEST_CASE("planner: the body never touches a segment along planned paths (brute force) in cluttered fields", "[planner]") {
   PlannerOptions options;
   options.keep_paths = true;

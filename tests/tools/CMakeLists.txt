@@ -62,3 +62,13 @@ target_compile_definitions(test-kill PRIVATE
   PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test-kill psfc-optimize)
 catch_discover_tests(test-kill TEST_PREFIX "tools/kill: ")
+
+# psfc-fields run through its command line: generate (same bytes for any --count, --first),
+# check (exit 0 / 1 / 2), draw (real PNGs), misuse.
+add_executable(test-fields-tool test_fields.cpp)
+target_link_libraries(test-fields-tool PRIVATE psfc::eval Catch2::Catch2WithMain nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_compile_definitions(test-fields-tool PRIVATE
+  PSFC_FIELDS_EXE="$<TARGET_FILE:psfc-fields>"
+  PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test-fields-tool psfc-fields)
+catch_discover_tests(test-fields-tool TEST_PREFIX "tools/fields: ")
