@@ -176,8 +176,9 @@ std::optional<Layout> build_corridor(const GeneratorOptions& o, Draws& d) {
     const Dir n1 = left_of(last);
     l.walls.push_back({fine(along(centre.back(), last, 0.0, n1, half)), fine(along(centre.back(), last, 0.0, n1, -half))});
   }
-  l.summary = std::to_string(legs - 1) + (legs == 2 ? " bend, " : " bends, ") + "width " + decimal(w) + " m, " + (open_end ? "open" : "closed") + " far end, " + std::to_string(cabinets) + " cabinets, " +
-              std::to_string(recesses) + " recesses";
+  l.summary = counted(legs - 1, "bend", "bends") + ", width " + decimal(w) + " m, " + (open_end ? "open" : "closed") +
+              " far end, " + counted(static_cast<std::size_t>(cabinets), "cabinet", "cabinets") + ", " +
+              counted(static_cast<std::size_t>(recesses), "recess", "recesses");
   return l;
 }
 

@@ -32,6 +32,10 @@ std::string decimal(double v) {
   return s;
 }
 
+std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 double segment_distance(const Segment& a, const Segment& b) {
   if (segments_meet(a, b)) return 0.0;
   return std::min({point_segment_distance(a.a, b), point_segment_distance(a.b, b), point_segment_distance(b.a, a),

@@ -65,6 +65,9 @@ inline double snap_heading(double h) {
 /// A length for a description: "1.5", "0.85" (up to 3 decimals, no trailing zeros).
 [[nodiscard]] std::string decimal(double v);
 
+/// "1 box", "3 boxes".
+[[nodiscard]] std::string counted(std::size_t n, const char* one, const char* many);
+
 /// An axis-aligned rectangle, x0 < x1, y0 < y1 [m].
 struct Box {
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;

@@ -14,7 +14,8 @@ double boundary_distance(const Layout& l, Vec2 p) noexcept {
   return std::min({p.x_m, p.y_m, l.width_m - p.x_m, l.height_m - p.y_m});
 }
 
-// A wall end either meets the outer wall or leaves a passage a robot takes without scraping.
+// A wall end either meets the outer wall or leaves a passage a robot takes without scraping,
+// as wide as a door; walls keep as much room between them.
 bool good_end(const Layout& l, Vec2 p) noexcept {
   const double b = boundary_distance(l, p);
   return b == 0.0 || b >= 0.9;
@@ -57,7 +58,7 @@ std::vector<Segment> draw_inner_wall(const Layout& l, Draws& d, int& parent) {
   const double half_x = across ? length / 2.0 : 0.0, half_y = across ? 0.0 : length / 2.0;
   if (w - 1.8 < 2 * half_x || h - 1.8 < 2 * half_y) return {};
   const Vec2 c{snap_wall(d.uniform(0.9 + half_x, w - 0.9 - half_x)), snap_wall(d.uniform(0.9 + half_y, h - 0.9 - half_y))};
-  return {{{c.x_m - half_x, c.y_m - half_y}, {c.x_m + half_x, c.y_m + half_y}}};
+  return {{{snap_wall(c.x_m - half_x), snap_wall(c.y_m - half_y)}, {snap_wall(c.x_m + half_x), snap_wall(c.y_m + half_y)}}};
 }
 
 bool wall_fits(const Layout& l, const std::vector<Segment>& pieces, int parent) {
@@ -68,7 +69,7 @@ bool wall_fits(const Layout& l, const std::vector<Segment>& pieces, int parent) 
     if (!good_end(l, s.b) || (k == 0 && parent < 0 && !good_end(l, s.a))) return false;
     for (std::size_t i = 0; i < l.walls.size(); ++i) {
       if (k == 0 && static_cast<int>(i) == parent) continue;
-      if (segment_distance(s, l.walls[i]) < kSlotM + 0.1) return false;
+      if (segment_distance(s, l.walls[i]) < 0.9) return false;  // as wide as a door
     }
   }
   return true;
@@ -187,8 +188,8 @@ std::optional<Layout> build_office(const GeneratorOptions& o, Draws& d, bool tou
     l.targets.push_back(*target);
     previous = *target;
   }
-  l.summary = std::to_string(walls_made) + " inner walls, " + std::to_string(boxes.size()) + " boxes, " +
-              std::to_string(target_count) + (target_count == 1 ? " target" : " targets");
+  l.summary = counted(static_cast<std::size_t>(walls_made), "inner wall", "inner walls") + ", " +
+              counted(boxes.size(), "box", "boxes") + ", " + counted(static_cast<std::size_t>(target_count), "target", "targets");
   return l;
 }
 

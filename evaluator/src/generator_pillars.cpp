@@ -95,8 +95,8 @@ std::optional<Layout> build_pillars(const GeneratorOptions& o, Draws& d) {
   const Vec2 s = frame.to_field(start);
   l.start = {s.x_m, s.y_m, snap_heading(frame.heading(kPi / 2.0 + d.uniform(-0.5, 0.5)))};
   for (const Vec2& t : targets) l.targets.push_back(frame.to_field(t));
-  l.summary = std::to_string(pillars.size()) + " pillars " + (grid ? "on a jittered grid" : "at random") + ", " +
-              std::to_string(target_count) + (target_count == 1 ? " target" : " targets");
+  l.summary = counted(pillars.size(), "pillar", "pillars") + (grid ? " on a jittered grid, " : " at random, ") +
+              counted(static_cast<std::size_t>(target_count), "target", "targets");
   return l;
 }
 

@@ -166,9 +166,8 @@ std::optional<Layout> build_rooms(const GeneratorOptions& o, Draws& d) {
     l.targets.push_back(*target);
     room = next;
   }
-  l.summary = std::to_string(rooms.size()) + " rooms, " + std::to_string(doors.size()) + " doors of " + decimal(dw) +
-              " m, " + std::to_string(boxes.size()) + " boxes, " + std::to_string(target_count) +
-              (target_count == 1 ? " target" : " targets");
+  l.summary = counted(rooms.size(), "room", "rooms") + ", " + counted(doors.size(), "door", "doors") + " of " + decimal(dw) +
+              " m, " + counted(boxes.size(), "box", "boxes") + ", " + counted(static_cast<std::size_t>(target_count), "target", "targets");
   return l;
 }
 

@@ -142,7 +142,7 @@ std::optional<Layout> build_u_trap(const GeneratorOptions& o, Draws& d) {
   l.start = {s.x_m, s.y_m, snap_heading(frame.heading(kPi / 2.0 + d.uniform(-0.35, 0.35)))};
   l.targets = {frame.to_field(target)};
   static constexpr const char* kKinds[3] = {"one U-shaped trap", "two U-shaped traps side by side", "a U-shaped trap inside another"};
-  l.summary = std::string(kKinds[kind]) + ", " + std::to_string(boxes) + (boxes == 1 ? " box" : " boxes");
+  l.summary = std::string(kKinds[kind]) + ", " + counted(static_cast<std::size_t>(boxes), "box", "boxes");
   return l;
 }
 

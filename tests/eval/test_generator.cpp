@@ -263,10 +263,10 @@ TEST_CASE("generator: the output is pinned; a change of it must bump kGeneratorV
     all += std::string(name) + " " + std::to_string(fnv1a(texts)) + "\n";
   }
   CHECK(all ==
-        "office 9411010556622452590\n"
-        "corridor 6472768880275829985\n"
+        "office 3789203572704358757\n"
+        "corridor 854183055074355267\n"
         "rooms 1509778667226520526\n"
         "u_trap 1762543683326999990\n"
         "pillars 2419503011305938346\n"
-        "tour 12850887897684618968\n");
+        "tour 10024926532690973279\n");
 }

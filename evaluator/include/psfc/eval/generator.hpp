@@ -13,10 +13,10 @@
 // between fields. Field k depends on (options, seed, k) alone, not on how many fields are made
 // nor in which order or on how many threads. The arithmetic is IEEE (+ − × ÷ √, rounding), the
 // same bits on every machine, but for sine and cosine, which place turned layouts, round and
-// turned pillars and the target beyond an open corridor end: their results are rounded to
-// 1 mm or 0.01 m (walls and boxes to 0.05 m, headings to 0.001 rad), so another libm changes a
-// field only if its last bit falls on a rounding boundary. The situations estimate casts sonar
-// rays with libm too.
+// turned pillars and the target beyond an open corridor end. Every coordinate is rounded
+// (walls and boxes mostly to 0.05 m, all to 1 mm, 0.01 m after a sine or cosine; headings to
+// 0.001 rad), so another libm changes a field only if its last bit falls on a rounding
+// boundary. The situations estimate casts sonar rays with libm too.
 //
 // Retries. A draw that leaves no room, puts the start or a target nearer than clearance_m to a
 // segment, makes a field field_from_json refuses, or one the planner cannot solve is thrown
