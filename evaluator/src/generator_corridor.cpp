@@ -72,9 +72,7 @@ struct Feature {
 }  // namespace
 
 std::optional<Layout> build_corridor(const GeneratorOptions& o, Draws& d) {
-  Layout l;
-  l.width_m = o.width_m;
-  l.height_m = o.height_m;
+  Layout l(o);
   const double w = o.corridor_width_m, half = w / 2.0, c = o.clearance_m;
   std::vector<Dir> dirs;
   const std::vector<Vec2> centre = draw_centre_line(o, d, dirs);

@@ -67,6 +67,15 @@ double box_gap(const Box& a, const Box& b) {
   return euclid(dx, dy);
 }
 
+bool fits_among(const Box& b, const std::vector<Box>& boxes) {
+  for (const Box& o : boxes) {
+    const bool overlap = std::min(b.x1, o.x1) > std::max(b.x0, o.x0) && std::min(b.y1, o.y1) > std::max(b.y0, o.y0);
+    const double gap = box_gap(b, o);
+    if (overlap || (gap > 0.0 && gap < kSlotM)) return false;
+  }
+  return true;
+}
+
 std::vector<Segment> Layout::outer_walls() const {
   const double w = width_m, h = height_m;
   return {{{0.0, 0.0}, {w, 0.0}}, {{w, 0.0}, {w, h}}, {{w, h}, {0.0, h}}, {{0.0, h}, {0.0, 0.0}}};
@@ -130,6 +139,12 @@ Vec2 Frame::to_field(Vec2 local) const {
   }
   // Exact up to the rounding of the shift by the centre, which snapping to 1 mm undoes.
   return {snap_fine(x + field_w_m / 2.0), snap_fine(y + field_h_m / 2.0)};
+}
+
+std::vector<Vec2> Frame::to_field(const std::vector<Vec2>& polygon) const {
+  std::vector<Vec2> turned;
+  for (const Vec2& p : polygon) turned.push_back(to_field(p));
+  return turned;
 }
 
 Furniture draw_furniture(Draws& d) {

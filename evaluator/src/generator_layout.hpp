@@ -83,11 +83,17 @@ struct Box {
 [[nodiscard]] double polygon_segment_distance(const std::vector<Vec2>& polygon, const Segment& s);
 /// Gap between two boxes (0 when they touch or overlap).
 [[nodiscard]] double box_gap(const Box& a, const Box& b);
+/// Furniture either touches (flush, desks side by side) or leaves a gap of at least kSlotM, and
+/// never overlaps: does `b` do so with every one of `boxes`?
+[[nodiscard]] bool fits_among(const Box& b, const std::vector<Box>& boxes);
 /// Inside or on a convex polygon (every obstacle the generator makes is convex).
 [[nodiscard]] bool inside_convex_polygon(const std::vector<Vec2>& polygon, Vec2 p);
 
 /// What a family builds; the driver turns it into a Field.
 struct Layout {
+  Layout() = default;
+  explicit Layout(const GeneratorOptions& o) : width_m(o.width_m), height_m(o.height_m) {}
+
   double width_m = 10.0;
   double height_m = 10.0;
   std::vector<Segment> walls;
@@ -114,6 +120,8 @@ struct Layout {
 /// A frame for layouts drawn "upright" (start at the bottom, heading +y) and then turned by a
 /// quarter turn and optionally a small angle about the field's centre.
 struct Frame {
+  Frame(const GeneratorOptions& o, int quarter_turns, double extra_turn_rad)
+      : quarter(quarter_turns), extra_rad(extra_turn_rad), field_w_m(o.width_m), field_h_m(o.height_m) {}
   int quarter = 0;         ///< 0..3 quarter turns counter-clockwise
   double extra_rad = 0.0;  ///< further turn [rad]; 0 keeps the mapping exact
   double field_w_m = 10.0, field_h_m = 10.0;
@@ -122,6 +130,7 @@ struct Frame {
   [[nodiscard]] double local_h_m() const noexcept { return quarter % 2 ? field_w_m : field_h_m; }
   /// Field coordinates of an upright point, rounded to 1 mm (0.01 m when turned by extra_rad).
   [[nodiscard]] Vec2 to_field(Vec2 local) const;
+  [[nodiscard]] std::vector<Vec2> to_field(const std::vector<Vec2>& polygon) const;
   /// Field heading of an upright heading [rad].
   [[nodiscard]] double heading(double local_rad) const noexcept { return local_rad + quarter * kPi / 2.0 + extra_rad; }
 };

@@ -86,11 +86,7 @@ bool box_fits(const Layout& l, const std::vector<Box>& boxes, const Box& b, int 
     if (static_cast<int>(i) == parent_wall) continue;
     if (polygon_segment_distance(polygon, l.walls[i]) < kSlotM) return false;
   }
-  for (const Box& o : boxes) {
-    const bool overlap = std::min(b.x1, o.x1) > std::max(b.x0, o.x0) && std::min(b.y1, o.y1) > std::max(b.y0, o.y0);
-    const double gap = box_gap(b, o);
-    if (overlap || (gap > 0.0 && gap < kSlotM)) return false;
-  }
+  if (!fits_among(b, boxes)) return false;
   return true;
 }
 
@@ -133,9 +129,7 @@ Box draw_box(const Layout& l, Draws& d, int& parent_wall) {
 }  // namespace
 
 std::optional<Layout> build_office(const GeneratorOptions& o, Draws& d, bool tour) {
-  Layout l;
-  l.width_m = o.width_m;
-  l.height_m = o.height_m;
+  Layout l(o);
   const double area_scale = o.width_m * o.height_m / 100.0;
   const double c = o.clearance_m;
 

@@ -35,10 +35,7 @@ std::vector<Vec2> pillar_polygon(const Pillar& p, Draws& d) {
 
 std::optional<Layout> build_pillars(const GeneratorOptions& o, Draws& d) {
   const double c = o.clearance_m;
-  Frame frame;
-  frame.quarter = d.integer(0, 3);
-  frame.field_w_m = o.width_m;
-  frame.field_h_m = o.height_m;
+  const Frame frame(o, d.integer(0, 3), 0.0);
   const double lw = frame.local_w_m(), lh = frame.local_h_m();
 
   auto near_side = [&](bool far) {
@@ -84,14 +81,8 @@ std::optional<Layout> build_pillars(const GeneratorOptions& o, Draws& d) {
     polygons.push_back(std::move(polygon));
   }
 
-  Layout l;
-  l.width_m = o.width_m;
-  l.height_m = o.height_m;
-  for (const auto& polygon : polygons) {
-    std::vector<Vec2> turned;
-    for (const Vec2& v : polygon) turned.push_back(frame.to_field(v));
-    l.obstacles.push_back(std::move(turned));
-  }
+  Layout l(o);
+  for (const auto& polygon : polygons) l.obstacles.push_back(frame.to_field(polygon));
   const Vec2 s = frame.to_field(start);
   l.start = {s.x_m, s.y_m, snap_heading(frame.heading(kPi / 2.0 + d.uniform(-0.5, 0.5)))};
   for (const Vec2& t : targets) l.targets.push_back(frame.to_field(t));

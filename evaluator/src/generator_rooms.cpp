@@ -88,11 +88,7 @@ bool furnish(const Box& room, const std::vector<Vec2>& doors, double door_width_
   for (const Vec2& door : doors) {
     if (box_gap(b, {door.x_m, door.y_m, door.x_m, door.y_m}) < door_width_m / 2.0 + 0.7) return false;
   }
-  for (const Box& o : boxes) {
-    const bool overlap = std::min(b.x1, o.x1) > std::max(b.x0, o.x0) && std::min(b.y1, o.y1) > std::max(b.y0, o.y0);
-    const double gap = box_gap(b, o);
-    if (overlap || (gap > 0.0 && gap < kSlotM)) return false;
-  }
+  if (!fits_among(b, boxes)) return false;
   boxes.push_back(b);
   return true;
 }
@@ -100,9 +96,7 @@ bool furnish(const Box& room, const std::vector<Vec2>& doors, double door_width_
 }  // namespace
 
 std::optional<Layout> build_rooms(const GeneratorOptions& o, Draws& d) {
-  Layout l;
-  l.width_m = o.width_m;
-  l.height_m = o.height_m;
+  Layout l(o);
   const double c = o.clearance_m, dw = o.door_width_m;
   const double least_side_m = std::max(2.0 * c + 0.8, 2.0);
   const int wanted = o.room_count > 0 ? o.room_count : d.integer(2, 6);

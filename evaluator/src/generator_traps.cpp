@@ -54,11 +54,9 @@ void draw_trap(const Trap& t, bool may_splay, Draws& d, Drawn& out) {
 
 std::optional<Layout> build_u_trap(const GeneratorOptions& o, Draws& d) {
   const double c = o.clearance_m;
-  Frame frame;
-  frame.quarter = d.integer(0, 3);
-  frame.extra_rad = d.chance(0.3) ? d.uniform(-20.0, 20.0) * kPi / 180.0 : 0.0;
-  frame.field_w_m = o.width_m;
-  frame.field_h_m = o.height_m;
+  const int quarter = d.integer(0, 3);  // drawn before the turn: arguments have no order
+  const double extra_rad = d.chance(0.3) ? d.uniform(-20.0, 20.0) * kPi / 180.0 : 0.0;
+  const Frame frame(o, quarter, extra_rad);
   const double lw = frame.local_w_m(), lh = frame.local_h_m();
 
   const Vec2 start{snap_point(d.uniform(0.35 * lw, 0.65 * lw)), snap_point(d.uniform(c + 0.3, std::max(c + 0.4, std::min(2.0, 0.25 * lh))))};
@@ -122,17 +120,14 @@ std::optional<Layout> build_u_trap(const GeneratorOptions& o, Draws& d) {
     }
   }
 
-  Layout l;
-  l.width_m = o.width_m;
-  l.height_m = o.height_m;
+  Layout l(o);
   for (const Segment& s : drawn.walls) {
     const Segment w{frame.to_field(s.a), frame.to_field(s.b)};
     if (!l.inside(w.a, 0.3) || !l.inside(w.b, 0.3)) return std::nullopt;
     l.walls.push_back(w);
   }
   for (const auto& polygon : drawn.boxes) {
-    std::vector<Vec2> turned;
-    for (const Vec2& p : polygon) turned.push_back(frame.to_field(p));
+    const std::vector<Vec2> turned = frame.to_field(polygon);
     for (const Vec2& p : turned) {
       if (!l.inside(p)) return std::nullopt;
     }

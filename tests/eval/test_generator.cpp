@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "psfc/eval/generator.hpp"
 #include "psfc/eval/planner.hpp"
@@ -165,19 +166,17 @@ TEST_CASE("generator: options shape the fields: size, clearance, targets, rooms,
   GeneratorOptions rooms = family(Family::rooms);
   rooms.room_count = 4;
   rooms.door_width_m = 0.8;
-  for (std::size_t i = 0; i < 5; ++i) {
-    const Field f = generate_field(rooms, 1, i);
-    check_field(rooms, f, 1, i);
-    CHECK_THAT(f.description, Catch::Matchers::Contains("4 rooms") && Catch::Matchers::Contains("doors of 0.8 m"));
-  }
-
   GeneratorOptions narrow = family(Family::corridor);
   narrow.corridor_width_m = 1.0;
   narrow.clearance_m = 0.45;
-  for (std::size_t i = 0; i < 5; ++i) {
-    const Field f = generate_field(narrow, 1, i);
-    check_field(narrow, f, 1, i);
-    CHECK_THAT(f.description, Catch::Matchers::Contains("width 1 m"));
+  const std::pair<GeneratorOptions, std::vector<std::string>> described[] = {{rooms, {"4 rooms, ", " doors of 0.8 m"}},
+                                                                             {narrow, {"width 1 m"}}};
+  for (const auto& [options, words] : described) {
+    for (std::size_t i = 0; i < 5; ++i) {
+      const Field f = generate_field(options, 1, i);
+      check_field(options, f, 1, i);
+      for (const std::string& w : words) CHECK_THAT(f.description, Catch::Matchers::Contains(w));
+    }
   }
 }
 

@@ -6,7 +6,7 @@
 #include <cairo.h>
 
 #include <algorithm>
-#include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -43,10 +43,6 @@ std::string hand_fields() {
   return list;
 }
 
-std::uint32_t be32(const std::string& s, std::size_t at) {
-  return (std::uint32_t(std::uint8_t(s[at])) << 24) | (std::uint32_t(std::uint8_t(s[at + 1])) << 16) |
-         (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
-}
 }  // namespace
 
 TEST_CASE("generate writes one loadable field per index, the same bytes whatever --count and --first") {
@@ -174,24 +170,23 @@ TEST_CASE("draw: one real PNG per field, of the expected size, with the path dra
   REQUIRE(r.status == 0);
   for (const char* name : {"field10.png", "field15.png"}) {
     INFO(name);
-    const std::string png = slurp(dir / "pics" / name);
-    REQUIRE(png.size() > 24);
-    CHECK(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
-    CHECK(be32(png, 16) == 860);
-    CHECK(be32(png, 20) == 700);
+    CHECK(slurp(dir / "pics" / name).substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
     cairo_surface_t* s = cairo_image_surface_create_from_png((dir / "pics" / name).c_str());
     REQUIRE(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS);
+    CHECK(cairo_image_surface_get_width(s) == 860);
+    CHECK(cairo_image_surface_get_height(s) == 700);
+    // The first leg's centre line is drawn opaque in its colour, (0.12, 0.47, 0.71): at least
+    // the length of the leg (over 3.5 m, 60 px a metre) in pixels of that colour.
     const int stride = cairo_image_surface_get_stride(s);
     const unsigned char* data = cairo_image_surface_get_data(s);
-    int coloured = 0;
+    int path_pixels = 0;
     for (int y = 0; y < cairo_image_surface_get_height(s); ++y) {
-      for (int x = 0; x < cairo_image_surface_get_width(s); ++x) {
-        const unsigned char* px = data + y * stride + 4 * x;  // B, G, R, X
-        if (std::max({px[0], px[1], px[2]}) - std::min({px[0], px[1], px[2]}) > 60) ++coloured;
+      for (const unsigned char* px = data + y * stride; px < data + y * stride + 4 * cairo_image_surface_get_width(s); px += 4) {
+        path_pixels += std::abs(px[2] - 31) < 12 && std::abs(px[1] - 120) < 12 && std::abs(px[0] - 181) < 12;  // B, G, R, X
       }
     }
     cairo_surface_destroy(s);
-    CHECK(coloured > 300);  // the coloured path, start and targets
+    CHECK(path_pixels > 210);
   }
 }
 

@@ -73,10 +73,14 @@ void Canvas::write_png(const std::filesystem::path& png) {
 FieldView::FieldView(const eval::Field& field, double left, double top, double side)
     : left_px(left), top_px(top), side_px(side), scale_px_per_m(side / std::max(field.width_m, field.height_m)) {}
 
-void draw_field_layout(cairo_t* cr, const eval::Field& field, const FieldView& view) {
+void draw_field_layout(cairo_t* cr, const eval::Field& field, const FieldView& view, const std::string& title) {
   const double scale = view.scale_px_per_m;
   auto px = [&](double x_m) { return view.px(x_m); };
   auto py = [&](double y_m) { return view.py(y_m); };
+
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text(cr, view.left_px, 30, title, 18, true);
+  text(cr, view.left_px, 50, field.description, 11);
 
   // Floor with a 1 m grid.
   cairo_set_source_rgb(cr, 0.975, 0.975, 0.965);
@@ -162,11 +166,7 @@ void draw_field_picture(const eval::Field& field, const eval::Recording& recordi
   const double left = view.left_px, top = view.top_px, side = view.side_px;
   auto px = [&](double x_m) { return view.px(x_m); };
   auto py = [&](double y_m) { return view.py(y_m); };
-
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, left, 30, title, 18, true);
-  text(cr, left, 50, field.description, 11);
-  draw_field_layout(cr, field, view);
+  draw_field_layout(cr, field, view, title);
 
   // Trajectory, one segment per step in the colour of the step's bbc.
   cairo_set_line_width(cr, 3.0);

@@ -55,9 +55,10 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, bo
 /// printf of one number.
 [[nodiscard]] std::string format(const char* f, double v);
 
-/// The floor with a 1 m grid and axis numbers, the obstacles filled, walls and outer walls as
-/// thick lines, each target with its reach radius and its number.
-void draw_field_layout(cairo_t* cr, const eval::Field& field, const FieldView& view);
+/// `title` and the field's description above the view, the floor with a 1 m grid and axis
+/// numbers, the obstacles filled, walls and outer walls as thick lines, each target with its
+/// reach radius and its number.
+void draw_field_layout(cairo_t* cr, const eval::Field& field, const FieldView& view, const std::string& title);
 /// The robot's body (radius 0.20 m) at a pose, with a stroke along its heading.
 void draw_robot(cairo_t* cr, const FieldView& view, const eval::Pose& pose, const Rgb& c);
 

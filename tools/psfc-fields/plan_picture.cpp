@@ -30,10 +30,7 @@ void draw_plan_picture(const eval::Field& field, const eval::PlanResult& plan, c
   Canvas canvas(kPlanPictureWidth, kPlanPictureHeight);
   cairo_t* cr = canvas.cr();
   const FieldView view(field, 50, 60, 600);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, view.left_px, 30, field.name, 18, true);
-  text(cr, view.left_px, 50, field.description, 11);
-  draw_field_layout(cr, field, view);
+  draw_field_layout(cr, field, view, field.name);
 
   // The band the body sweeps, then the centre line on top.
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
