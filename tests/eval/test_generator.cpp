@@ -215,7 +215,7 @@ TEST_CASE("generator: options out of range are refused, naming the option", "[ge
   CHECK_THROWS_WITH(generate_field(cramped, 1, 0), Catch::Matchers::Contains("too little room"));
 }
 
-TEST_CASE("generator: family names and the options' JSON round-trip; faults name the JSON path", "[generator]") {
+TEST_CASE("generator: family names and the options' JSON round-trip, and faults name the JSON path", "[generator]") {
   for (std::size_t i = 0; i < kFamilyNames.size(); ++i) {
     CHECK(to_string(family_from_string(kFamilyNames[i])) == kFamilyNames[i]);
     CHECK(static_cast<std::size_t>(family_from_string(kFamilyNames[i])) == i);
@@ -248,7 +248,7 @@ TEST_CASE("generator: family names and the options' JSON round-trip; faults name
   expect_error({{"family", "corridor"}, {"corridor_width_m", 1.0}}, "/fields/generator/corridor_width_m");
 }
 
-TEST_CASE("generator: the output is pinned; a change of it must bump kGeneratorVersion", "[generator]") {
+TEST_CASE("generator: the output is pinned: a change of it must bump kGeneratorVersion", "[generator]") {
   // If this fails, generate_field's output changed: bump kGeneratorVersion (generator.hpp) and
   // write the new fingerprints here, so that experiments recorded with the old version are not
   // silently given other fields.

@@ -195,7 +195,7 @@ TEST_CASE("planner: the body never touches a segment along planned paths (brute 
   CHECK(solved >= 6);
 }
 
-TEST_CASE("planner: all fifteen hand fields are solvable; each leg at least its straight line", "[planner][fields]") {
+TEST_CASE("planner: all fifteen hand fields are solvable, each leg at least its straight line", "[planner][fields]") {
   for (const auto& path : test::shipped_field_paths()) {
     const Field field = load_field(path);
     INFO(field.name);
@@ -223,7 +223,7 @@ TEST_CASE("planner: a 1 km field plans on a coarser grid within the cell cap", "
   CHECK(plan.leg_length_m[0] == Approx(distance({1.0, 1.0}, {999.0, 998.0})).margin(1e-6));
 }
 
-TEST_CASE("planner: the same field gives the same bits; options out of range are refused", "[planner]") {
+TEST_CASE("planner: the same field gives the same bits, and options out of range are refused", "[planner]") {
   const Field f = load_field(test::shipped_field_paths()[9]);  // the U-shaped trap
   PlannerOptions options;
   options.keep_paths = true;

@@ -118,7 +118,7 @@ TEST_CASE("check: the fifteen hand fields are all solvable, with lengths and the
   CHECK(json[0]["field_time_limit_s"] == 60.0);
 }
 
-TEST_CASE("check: a field walled in two exits 1 and names the target; a bad file exits 2 with its path") {
+TEST_CASE("check: a field walled in two exits 1 and names the target, a bad file exits 2 with its path") {
   const fs::path dir = fresh_dir("fields-check-bad");
   write_text(dir / "split.json", R"({"name": "split", "walls": [[5, 0, 5, 10]], "start": [2, 5, 0], "targets": [[3, 3], [8, 5]]})");
   const auto split = run_tool(kExe, "check " + (kFields / "field01.json").string() + " " + (dir / "split.json").string(), dir);

@@ -65,7 +65,7 @@ enum class Family : int {
   /// A corridor of corridor_width_m with one to three right-angle bends, walls on both sides,
   /// closed behind the start; the target near the closed far end, or beyond an open far end
   /// (possibly round the corner of its walls). density: cabinets along the walls and recesses
-  /// (doorway alcoves) in them, about density features per 2 m of corridor.
+  /// (doorway alcoves) in them, about density features per 2 m of each wall.
   corridor,
   /// The field split into 2 to 6 rooms (room_count) by inner walls, one door of door_width_m in
   /// each, sometimes a second door; start and targets in different rooms (half the targets
@@ -74,8 +74,8 @@ enum class Family : int {
   rooms,
   /// One or two U-shaped traps (side by side, or one inside the other) opening toward the start,
   /// the target behind them; arms of unequal length, splayed or with inward lips, sometimes a box
-  /// as the base; any of 4 directions, sometimes turned by up to 20°. density: 1 to 6 boxes
-  /// elsewhere in the field.
+  /// as the base; any of 4 directions, sometimes turned by up to 20°. The traps keep their size
+  /// on larger fields. density: 1 to 1 + 5·density boxes elsewhere in the field.
   u_trap,
   /// Small pillars, 0.15 to 0.4 m (square, turned square or round), on a jittered grid or at
   /// random, between the start on one side and the target(s) on the other. density: pillars
