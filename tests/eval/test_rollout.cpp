@@ -166,7 +166,7 @@ TEST_CASE("rollout: several targets are visited in order", "[rollout]") {
   CHECK(out.targets[1].leg_length_m == Approx(5.0).margin(0.15));
 }
 
-TEST_CASE("rollout: recording does not change the outcome; the trace is per step", "[rollout]") {
+TEST_CASE("rollout: recording does not change the outcome, the trace is per step", "[rollout]") {
   const World world = world_of({{{4.0, 3.0}, {4.0, 7.0}}}, {1.0, 5.0, 0.0}, {{8.0, 5.0}}, 60.0);
   const cdb::Controller controller(cdb::sfcr());
   Recording rec;

@@ -60,7 +60,7 @@ TEST_CASE("fitness cache: each distinct vector is scored once, new ones in order
   CHECK(cache.entries().begin()->first == FitnessCache::Key{0, 0, 1});  // lexicographic order
 }
 
-TEST_CASE("fitness cache: at most new_limit new vectors; the rest are not evaluated and keep their values") {
+TEST_CASE("fitness cache: at most new_limit new vectors, the rest are not evaluated and keep their values") {
   Recorder rec;
   FitnessCache cache(3);
   Eigen::VectorXd values = Eigen::VectorXd::Constant(4, -7.0);
@@ -81,7 +81,7 @@ TEST_CASE("fitness cache: at most new_limit new vectors; the rest are not evalua
   CHECK(evaluated[0] == 0);
 }
 
-TEST_CASE("fitness cache: restored entries answer without scoring; misuse is refused") {
+TEST_CASE("fitness cache: restored entries answer without scoring, misuse is refused") {
   Recorder rec;
   FitnessCache cache(3);
   cache.insert({4, 4, 4}, 0.5);

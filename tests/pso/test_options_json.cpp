@@ -127,7 +127,7 @@ TEST_CASE("options JSON: the defaults round-trip, unset coefficients as null and
   CHECK(differing(Options{}, options_from_json(json::parse(j.dump()), "run.json")).empty());
 }
 
-TEST_CASE("options JSON: absent keys keep the given defaults; null unsets a coefficient") {
+TEST_CASE("options JSON: absent keys keep the given defaults, null unsets a coefficient") {
   const Options base = changed();
   const Options o = options_from_json(json{{"swarm_size", 9}, {"social", nullptr}}, "run.json", "", base);
   CHECK(differing(base, o) == std::vector<std::string>{"swarm_size", "social"});
@@ -242,7 +242,7 @@ TEST_CASE("options JSON inside a larger object: the caller's keys, finish() and 
                     Catch::Contains("/swarm/seed"));
 }
 
-TEST_CASE("enum names: to_string and from_string are inverse; unknown names are nullopt") {
+TEST_CASE("enum names: to_string and from_string are inverse, unknown names are nullopt") {
   const auto round_trip = []<class Enum>(Enum) {
     const auto all = names<Enum>();
     REQUIRE_FALSE(all.empty());

@@ -142,7 +142,7 @@ TEST_CASE("rules --exhaustive: the optimum of all 3^5 vectors agrees with a brut
   }
 }
 
-TEST_CASE("rules without an optimum: success rates are null; the text report names every method") {
+TEST_CASE("rules without an optimum: success rates are null, the text report names every method") {
   const fs::path dir = setup("rules-plain");
   const auto j = rules(dir, "tiny.json --budget 30 --seeds 1 --methods default GN_ISRES --json");
   REQUIRE(j.status == 0);

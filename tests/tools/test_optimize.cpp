@@ -350,7 +350,7 @@ std::string experiment_with_swarm(const std::string& extra) {
 }
 }  // namespace
 
-TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm options; off keeps the hash") {
+TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm options, off keeps the hash") {
   const fs::path dir = fresh_dir("optimize-mutation");
   fs::copy_file(kFields / "field04.json", dir / "f.json");
   write_text(dir / "plain.json", experiment_with_swarm(""));
@@ -371,7 +371,7 @@ TEST_CASE("swarm.mutation_probability and mutation_centre reach the swarm option
   CHECK(on_options.mutation_centre == psfc::pso::MutationCentre::personal_best);
 }
 
-TEST_CASE("swarm.local_search_stall reaches the swarm options; 0 keeps the hash") {
+TEST_CASE("swarm.local_search_stall reaches the swarm options, 0 keeps the hash") {
   const fs::path dir = fresh_dir("optimize-local-search");
   fs::copy_file(kFields / "field04.json", dir / "f.json");
   write_text(dir / "plain.json", experiment_with_swarm(""));

@@ -161,7 +161,7 @@ TEST_CASE("rule search: random search and libpso stay within the budget and star
   }
 }
 
-TEST_CASE("rule search: the shared memo answers repeats across runs; each run still counts its own") {
+TEST_CASE("rule search: the shared memo answers repeats across runs, each run still counts its own") {
   Recorder rec{{1, 0, 1, 0, -1, 0}};
   tools::CodeMemo memo(rec.fitness(), true);
   tools::SearchProblem p;
