@@ -6,6 +6,7 @@ add_library(psfc_run
   src/build_info.cpp
   src/checkpoint.cpp
   src/experiment.cpp
+  src/field_source.cpp
   src/stage_objective.cpp
   src/stage_summary.cpp
   src/staged_run.cpp)
@@ -17,7 +18,7 @@ target_include_directories(psfc_run PUBLIC
 target_compile_features(psfc_run PUBLIC cxx_std_20)
 target_link_libraries(psfc_run
   PUBLIC psfc::eval psfc::cdb psfc::pso psfc::io nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto)
+  PRIVATE OpenSSL::Crypto OpenMP::OpenMP_CXX)
 # build_info.cpp: the version, and the sources' folder whose git commit goes into provenance.
 target_compile_definitions(psfc_run PRIVATE
   PSFC_VERSION="${PROJECT_VERSION}" PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

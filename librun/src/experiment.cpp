@@ -13,6 +13,7 @@
 #include "psfc/io/json_reader.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 #include "psfc/eval/field.hpp"
+#include "psfc/eval/generator.hpp"
 #include "psfc/pso/options_json.hpp"
 
 namespace psfc::run {
@@ -116,18 +117,57 @@ nlohmann::json canonical_swarm(const pso::Options& o, bool seed_base) {
   return j;
 }
 
-// Reads the list of field files; each is loaded (and so validated) once here, so a bad field
-// is reported before any optimisation starts. Returns the fields' JSON for the hash.
-std::vector<fs::path> read_fields(JsonObjectReader& r, const fs::path& file,
-                                  nlohmann::json& contents) {
+// One generated set: {"generate": {...generator options...}, "seed": S, "count": N, "first": F}.
+// Its fields are drawn here, so an impossible set is reported before anything runs; the hash
+// holds the options (with the generator's version), not the fields.
+std::vector<FieldSource> read_generated(const nlohmann::json& entry, const std::string& file, const std::string& at,
+                                        nlohmann::json& canonical) {
+  JsonObjectReader r(entry, file, at);
+  const eval::GeneratorOptions options = eval::generator_options_from_json(r.value("generate"), file, r.pointer("generate"));
+  const double seed = r.number("seed", {.min = 0.0, .max = 9007199254740992.0});
+  if (seed != static_cast<double>(static_cast<std::uint64_t>(seed))) r.fail("seed", "expected a whole number");
+  const int count = r.integer("count", 1, 100000);
+  const int first = r.integer_or("first", 0, 0, 10000000);
+  r.finish();
+  std::vector<eval::Field> drawn;
+  try {
+    drawn = eval::generate_fields(options, static_cast<std::uint64_t>(seed), static_cast<std::size_t>(count),
+                                  static_cast<std::size_t>(first));
+  } catch (const std::invalid_argument& e) {
+    r.fail("generate", e.what());
+  }
+  canonical = {{"generate", eval::to_json(options)}, {"seed", static_cast<std::uint64_t>(seed)}, {"count", count}, {"first", first}};
+  std::vector<FieldSource> out;
+  for (eval::Field& f : drawn) out.push_back({{}, std::make_shared<const eval::Field>(std::move(f))});
+  return out;
+}
+
+// Reads a "fields" list: field files (each loaded, and so validated, once here, so a bad field
+// is reported before any optimisation starts) and generated sets. Returns the fields' JSON for
+// the hash.
+std::vector<FieldSource> read_fields(JsonObjectReader& r, const fs::path& file, nlohmann::json& contents) {
   const nlohmann::json& list = r.array("fields");
-  if (list.empty()) r.fail("fields", "expected at least one field file");
-  std::vector<fs::path> out;
+  if (list.empty()) r.fail("fields", "expected at least one field file or generated set");
+  std::vector<FieldSource> out;
   contents = nlohmann::json::array();
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = io::json_pointer_append(r.pointer("fields"), i);
+    if (list[i].is_object()) {
+      nlohmann::json canonical;
+      std::vector<FieldSource> set = read_generated(list[i], r.file(), at, canonical);
+      for (const FieldSource& f : set) {
+        for (const FieldSource& earlier : out) {
+          if (earlier.generated && earlier.generated->name == f.generated->name) {
+            throw InputError(r.file(), at, "field " + f.generated->name + " is drawn twice (by another set of the same family and seed): give the sets other seeds or disjoint first..count ranges");
+          }
+        }
+      }
+      out.insert(out.end(), set.begin(), set.end());
+      contents.push_back(canonical);
+      continue;
+    }
     if (!list[i].is_string()) {
-      throw InputError(r.file(), at, "expected a field file name (a string), got " + io::json_type_name(list[i]));
+      throw InputError(r.file(), at, "expected a field file name (a string) or a generated set (an object), got " + io::json_type_name(list[i]));
     }
     const fs::path p = relative_to(file, list[i].get<std::string>());
     if (fs::is_directory(p)) throw InputError(r.file(), at, "expected a field file, got a directory: " + p.string());
@@ -137,7 +177,7 @@ std::vector<fs::path> read_fields(JsonObjectReader& r, const fs::path& file,
       (void)field_from_json(doc, p.string());  // validates
       return doc;
     }));
-    out.push_back(p);
+    out.push_back({p, nullptr});
   }
   return out;
 }
@@ -226,7 +266,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   s.description = root.string_or("description", "");
   read_coding(root, s);
   nlohmann::json field_contents;
-  s.field_files = read_fields(root, file, field_contents);
+  s.fields = read_fields(root, file, field_contents);
   s.weights = read_weights(root.object("weights"));
   if (root.has("swarm")) read_swarm(root.object("swarm"), s);
   nlohmann::json protected_contents;
@@ -349,12 +389,25 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
       JsonObjectReader ev = root.object("evaluation");
       Evaluation evaluation;
       nlohmann::json contents;
-      evaluation.field_files = read_fields(ev, path, contents);
+      evaluation.fields = read_fields(ev, path, contents);
       evaluation.weights = read_weights(ev.object("weights"));
       ev.finish();
       e.evaluation = evaluation;
       e.canonical["evaluation"] = {{"fields", contents}, {"weights", weights_json(evaluation.weights)}};
     }
+  }
+  if (root.has("sets")) {
+    JsonObjectReader sets = root.object("sets");
+    for (const auto& [name, value] : root.value("sets").items()) {
+      JsonObjectReader set = sets.object(name);
+      Evaluation evaluation;
+      nlohmann::json contents;  // not hashed: a set does not change what the run finds
+      evaluation.fields = read_fields(set, path, contents);
+      evaluation.weights = read_weights(set.object("weights"));
+      set.finish();
+      e.sets.emplace(name, std::move(evaluation));
+    }
+    sets.finish();
   }
   root.finish();
 
@@ -388,12 +441,12 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   return o;
 }
 
-std::vector<fs::path> evaluation_fields(const Experiment& e) {
-  if (e.evaluation) return e.evaluation->field_files;
-  std::vector<fs::path> out;
+std::vector<FieldSource> evaluation_fields(const Experiment& e) {
+  if (e.evaluation) return e.evaluation->fields;
+  std::vector<FieldSource> out;
   for (const Stage& s : e.stages) {
-    for (const fs::path& f : s.field_files) {
-      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    for (const FieldSource& f : s.fields) {
+      if (std::none_of(out.begin(), out.end(), [&](const FieldSource& o) { return o.label() == f.label(); })) out.push_back(f);
     }
   }
   return out;

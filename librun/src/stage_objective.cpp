@@ -9,22 +9,6 @@
 
 namespace psfc::run {
 
-WorldPtr WorldCache::get(const std::filesystem::path& file) {
-  const std::string key = file.lexically_normal().string();
-  auto it = worlds_.find(key);
-  if (it == worlds_.end()) {
-    it = worlds_.emplace(key, std::make_shared<const eval::World>(eval::load_world(file))).first;
-  }
-  return it->second;
-}
-
-std::vector<WorldPtr> WorldCache::get(const std::vector<std::filesystem::path>& files) {
-  std::vector<WorldPtr> out;
-  out.reserve(files.size());
-  for (const auto& f : files) out.push_back(get(f));
-  return out;
-}
-
 eval::BatchOptions batch_options(const Stage& stage, int threads) {
   eval::BatchOptions o;
   o.threads = threads;

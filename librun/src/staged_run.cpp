@@ -31,6 +31,13 @@ std::string log_row(std::size_t stage, const std::string& bbc, const pso::Iterat
 }
 
 // Paths in provenance are relative to the table's folder, so a results folder can move.
+std::string relative_path(const fs::path& p, const fs::path& to_dir);
+
+// A generated field has no file: its label names it.
+std::string relative_path(const FieldSource& f, const fs::path& to_dir) {
+  return f.generated ? f.label() : relative_path(f.file, to_dir);
+}
+
 std::string relative_path(const fs::path& p, const fs::path& to_dir) {
   std::error_code ec;
   const fs::path abs = fs::absolute(p, ec);
@@ -59,10 +66,10 @@ eval::FitnessTerms summed(const std::vector<eval::FieldScore>& scores) {
 StagedRun::StagedRun(Experiment experiment, RunOptions options)
     : experiment_(std::move(experiment)), options_(std::move(options)), started_(Clock::now()) {
   for (const Stage& s : experiment_.stages) {
-    stage_worlds_.push_back(worlds_.get(s.field_files));
+    stage_worlds_.push_back(worlds_.get(s.fields));
     iterations_total_ += s.swarm.stopping.max_iterations;
   }
-  if (experiment_.evaluation) protected_worlds_ = worlds_.get(experiment_.evaluation->field_files);
+  if (experiment_.evaluation) protected_worlds_ = worlds_.get(experiment_.evaluation->fields);
   table_ = experiment_.base_table;
   log_ = kLogHeader;
 }
@@ -161,7 +168,7 @@ void StagedRun::finish_stage() {
   s.seed = stage.seed;
   s.weights = stage.weights;
   for (std::size_t i = 0; i < scores.size(); ++i) {
-    s.fields.push_back({scores[i].field, relative_path(stage.field_files[i], table_dir()), scores[i].terms.total});
+    s.fields.push_back({scores[i].field, relative_path(stage.fields[i], table_dir()), scores[i].terms.total});
   }
   s.terms = summed(scores);
   s.objective = result.best_fitness;
@@ -204,7 +211,7 @@ void StagedRun::finish_run() {
     nlohmann::json fields = nlohmann::json::array();
     for (std::size_t i = 0; i < scores.size(); ++i) {
       fields.push_back({{"field", scores[i].field},
-                        {"file", relative_path(e.evaluation->field_files[i], table_dir())},
+                        {"file", relative_path(e.evaluation->fields[i], table_dir())},
                         {"fitness", scores[i].terms.total}});
     }
     const eval::FitnessTerms terms = summed(scores);

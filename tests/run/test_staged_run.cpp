@@ -11,6 +11,7 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/run/checkpoint.hpp"
 #include "psfc/run/experiment.hpp"
+#include "psfc/eval/generator.hpp"
 #include "psfc/pso/options_json.hpp"
 #include "psfc/run/staged_run.hpp"
 
@@ -207,4 +208,57 @@ TEST_CASE("every libpso option can be set from a stage's swarm block, and the st
     write_text(dir / "bad.json", head + nlohmann::json{{key, value}}.dump() + "}");
     CHECK_THROWS_WITH(run::load_experiment(dir / "bad.json"), Catch::Contains(std::string(path) + ":"));
   }
+}
+
+TEST_CASE("an experiment names generated sets beside field files, hashed by the generator's options, and named sets to judge on", "[run][experiment]") {
+  const fs::path dir = fresh_dir("generated");
+  auto experiment = [&](const std::string& fields, const std::string& extra = "") {
+    write_text(dir / "g.json", R"({"name": "g", "bbcs": "all", "fields": [)" + fields +
+                                   R"(], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "output": {"table": "t.json", "log": "l.csv"})" +
+                                   extra + "}");
+    return dir / "g.json";
+  };
+  std::string hand(1, '"');
+  hand.append((kFields / "field02.json").string()).push_back('"');
+  const std::string offices = R"({"generate": {"family": "office", "density": 0.3}, "seed": 3, "count": 4})";
+  const run::Experiment e = run::load_experiment(experiment(offices + ", " + hand));
+  REQUIRE(e.stages.size() == 1);
+  const auto& fields = e.stages[0].fields;
+  REQUIRE(fields.size() == 5);
+  CHECK(fields[0].label() == "generated:office-s3-0000");
+  CHECK(fields[3].name() == "office-s3-0003");
+  CHECK(fields[4].name() == "field02");
+  CHECK(e.stages[0].coding == cdb::RuleCoding::all());
+  // The fields are the generator's, bit for bit.
+  eval::GeneratorOptions options;
+  options.density = 0.3;
+  CHECK(eval::to_json(*fields[2].generated) == eval::to_json(eval::generate_field(options, 3, 2)));
+  // The hash follows the set's options, seed and count; named sets do not enter it.
+  const std::string with_sets = R"(, "sets": {"validation": {"fields": [{"generate": {"family": "rooms"}, "seed": 9, "count": 2}], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}}})";
+  const run::Experiment judged = run::load_experiment(experiment(offices + ", " + hand, with_sets));
+  CHECK(judged.hash == e.hash);
+  REQUIRE(judged.sets.count("validation") == 1);
+  CHECK(judged.sets.at("validation").fields.size() == 2);
+  CHECK(run::load_experiment(experiment(R"({"generate": {"family": "office", "density": 0.3}, "seed": 4, "count": 4}, )" + hand)).hash != e.hash);
+  CHECK(run::load_experiment(experiment(R"({"generate": {"family": "office", "density": 0.3}, "seed": 3, "count": 5}, )" + hand)).hash != e.hash);
+  CHECK(run::load_experiment(experiment(R"({"generate": {"family": "office", "density": 0.4}, "seed": 3, "count": 4}, )" + hand)).hash != e.hash);
+  // Faults name the entry.
+  CHECK_THROWS_WITH(run::load_experiment(experiment(R"({"generate": {"family": "castle"}, "seed": 3, "count": 4})")),
+                    Catch::Contains("/fields/0/generate"));
+  CHECK_THROWS_WITH(run::load_experiment(experiment(R"({"generate": {"family": "office"}, "seed": 3})")),
+                    Catch::Contains("/fields/0: missing required key \"count\""));
+  CHECK_THROWS_WITH(run::load_experiment(experiment(offices + ", " + offices)), Catch::Contains("/fields/1: field office-s3-0000 is drawn twice"));
+  // A joint stage runs on them and writes one summary for all eight bbcs.
+  write_text(dir / "short.json", R"({"name": "s", "bbcs": "all", "fields": [)" + offices +
+                                     R"(], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"swarm_size": 4, "max_iterations": 2},
+                                     "protect": {"penalty": 0}, "output": {"table": ")" + (dir / "t.json").string() + R"(", "log": "l.csv"}})");
+  run::StagedRun staged(run::load_experiment(dir / "short.json"));
+  REQUIRE(staged.run());
+  const nlohmann::json summary = run::to_json(staged.stages_done().at(0));
+  CHECK(summary["bbcs"] == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7});
+  CHECK(summary["codes"].size() == 8);
+  CHECK(summary["fields"][0]["file"] == "generated:office-s3-0000");
+  CHECK(staged.log().find("\n0,all,1,") != std::string::npos);
+  const run::StageSummary back = run::stage_summary_from_json(summary, "x.json", "");
+  CHECK(run::to_json(back) == summary);
 }

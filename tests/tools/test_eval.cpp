@@ -221,3 +221,29 @@ TEST_CASE("the trace option writes one CSV per field, a row per simulated step")
     }
   }
 }
+
+TEST_CASE("psfc-eval --set judges a table on an experiment's named set, with its weights") {
+  const fs::path dir = fresh_dir("eval-set");
+  write_text(dir / "e.json", R"({"name": "e", "bbc": 0, "fields": [")" + field("field01") +
+                                 R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "output": {"table": "t.json", "log": "l.csv"},
+      "sets": {"test": {"fields": [{"generate": {"family": "pillars"}, "seed": 2, "count": 3}, ")" + field("field02") +
+                                 R"("], "weights": {"c1": 2, "c2": 1, "c3": 1, "c4": 1}}}})");
+  const auto r = run_tool(kExe, "sfcr --experiment " + (dir / "e.json").string() + " --set test --json", dir);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["fields"].size() == 4);
+  CHECK(j["fields"][0]["file"] == "generated:pillars-s2-0000");
+  CHECK(j["fields"][3]["field"] == "field02");
+  CHECK(j["weights"]["c1"] == 2.0);
+  CHECK(j["fields"][0]["targets"] == 1);
+  // Noise changes the runs, and the same seed gives the same numbers.
+  const auto noisy = run_tool(kExe, "sfcr --experiment " + (dir / "e.json").string() + " --set test --json --noise 0.05 --noise-seed 4", dir);
+  const auto again = run_tool(kExe, "sfcr --experiment " + (dir / "e.json").string() + " --set test --json --noise 0.05 --noise-seed 4", dir);
+  REQUIRE(noisy.status == 0);
+  CHECK(noisy.out == again.out);
+  CHECK(noisy.out != r.out);
+  const auto unknown = run_tool(kExe, "sfcr --experiment " + (dir / "e.json").string() + " --set nope", dir);
+  CHECK(unknown.status == 2);
+  CHECK(unknown.err.find("no set \"nope\" (its sets: \"test\")") != std::string::npos);
+}

@@ -232,7 +232,7 @@ int run_rules(const RulesOptions& o) {
 
   // The exact objective psfc-optimize minimises for this stage (no evaluation fields: single).
   run::WorldCache worlds;
-  const auto objective = std::make_shared<run::StageObjective>(stage, e.base_table, worlds.get(stage.field_files),
+  const auto objective = std::make_shared<run::StageObjective>(stage, e.base_table, worlds.get(stage.fields),
                                                                  std::vector<run::WorldPtr>{}, eval::Weights{}, e.threads);
   const pso::BatchFitness direct = [objective](const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
     (*objective)(x, f);

@@ -42,7 +42,7 @@ namespace tools = psfc::tools;
 
 constexpr const char* kUsage =
     "usage: psfc-eval TABLE|sfcr [FIELD.json...] [--experiment EXPERIMENT.json] [--weights c1,c2,c3,c4] "
-    "[--json] [--pictures DIR] [--trace DIR] [--threads N] (see --help)";
+    "[--set NAME] [--json] [--pictures DIR] [--trace DIR] [--noise STD] [--noise-seed N] [--threads N] (see --help)";
 
 struct Args {
   std::string table;
@@ -52,6 +52,9 @@ struct Args {
   bool json = false;
   std::string pictures;
   std::string trace;
+  std::string set;
+  std::optional<double> noise_std_m;
+  std::uint64_t noise_seed = 1;
   int threads = 0;  // 0: not given, all cores
 };
 
@@ -67,29 +70,56 @@ cdb::RuleTable load_table(const std::string& name) {
   return cdb::load_rule_table(name);
 }
 
+int reached_targets(const eval::RolloutOutcome& outcome) {
+  int n = 0;
+  for (int t = 0; t < outcome.target_count; ++t) n += outcome.targets[static_cast<std::size_t>(t)].reached ? 1 : 0;
+  return n;
+}
+
 int evaluate(const Args& args) {
   const cdb::RuleTable table = load_table(args.table);
   std::optional<run::Experiment> experiment;
   if (!args.experiment.empty()) experiment = run::load_experiment(args.experiment);
 
-  std::vector<fs::path> field_files(args.fields.begin(), args.fields.end());
-  if (field_files.empty() && experiment) field_files = run::evaluation_fields(*experiment);
-  if (field_files.empty()) throw CLI::ValidationError("no fields: give FIELD.json files or --experiment");
+  std::vector<run::FieldSource> sources;
+  for (const std::string& f : args.fields) sources.push_back({f, nullptr});
+  const run::Evaluation* set = nullptr;
+  if (!args.set.empty()) {
+    if (!experiment) throw CLI::ValidationError("--set names a field set of an experiment: give --experiment too");
+    const auto it = experiment->sets.find(args.set);
+    if (it == experiment->sets.end()) {
+      std::string known;
+      for (const auto& [name, unused] : experiment->sets) known += (known.empty() ? "\"" : ", \"") + name + "\"";
+      throw CLI::ValidationError("--set: " + experiment->file.string() + " has no set \"" + args.set + "\"" +
+                                 (known.empty() ? " (it has no \"sets\")" : " (its sets: " + known + ")"));
+    }
+    set = &it->second;
+    if (sources.empty()) sources = set->fields;
+  }
+  if (sources.empty() && experiment) sources = run::evaluation_fields(*experiment);
+  if (sources.empty()) throw CLI::ValidationError("no fields: give FIELD.json files or --experiment");
 
   eval::Weights weights;
   if (!args.weights.empty()) {
     weights = {args.weights[0], args.weights[1], args.weights[2], args.weights[3]};
+  } else if (set != nullptr) {
+    weights = set->weights;
   } else if (experiment) {
     weights = run::evaluation_weights(*experiment);
   }
 
   run::WorldCache cache;
-  const std::vector<run::WorldPtr> worlds = cache.get(field_files);
+  const std::vector<run::WorldPtr> worlds = cache.get(sources);
   const cdb::Controller controller(table);
   eval::BatchOptions options;
   options.threads = args.threads;
   if (experiment && experiment->stages.size() == 1) {
     options = run::batch_options(experiment->stages.front(), args.threads);
+  }
+  // Sonar noise for a robustness check: every field under its own draws, keyed by the seed.
+  if (args.noise_std_m) {
+    options.rollout.noise.std_m = *args.noise_std_m;
+    options.rollout.noise.seed = args.noise_seed;
   }
   const std::vector<eval::FieldScore> scores = eval::evaluate_table(worlds, controller, weights, options);
 
@@ -104,7 +134,10 @@ int evaluate(const Args& args) {
     for (std::size_t i = 0; i < scores.size(); ++i) {
       const auto& s = scores[i];
       fields.push_back({{"field", s.field},
-                        {"file", field_files[i].generic_string()},
+                        {"file", sources[i].label()},
+                        {"targets", s.outcome.target_count},
+                        {"reached_targets", reached_targets(s.outcome)},
+                        {"steps", s.outcome.steps},
                         {"fitness", s.terms.total},
                         {"time", s.terms.time},
                         {"way", s.terms.way},
@@ -172,6 +205,10 @@ int main(int argc, char** argv) {
   app.add_option("--trace", args.trace,
                  "write DIR/<field>.csv: one row per simulated step (pose, command, bbc, weights, 16 sonars, "
                  "context inputs, collision, target; columns in the README)");
+  app.add_option("--set", args.set, "the fields and weights of the experiment's named set (its \"sets\", e.g. validation, test)");
+  app.add_option("--noise", args.noise_std_m, "sonar noise std per echo [m] (default: the experiment's single stage's, else none)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--noise-seed", args.noise_seed, "seed of the --noise draws")->capture_default_str();
   app.add_option("--threads", args.threads, "OpenMP threads, >= 1 (default: all cores)")
       ->check(psfc::tools::whole_number_at_least(1));
   if (const auto status = psfc::tools::parse_command_line(app, argc, argv, "psfc-eval", kUsage)) return *status;

@@ -4,7 +4,7 @@
 // reader of libio: unknown keys are errors and every fault names the file and JSON path.
 //
 //   psfc::run::Experiment e = psfc::run::load_experiment("experiments/bbc7.json");
-//   for (const psfc::run::Stage& s : e.stages) { /* s.bbc, s.field_files, s.weights, s.swarm */ }
+//   for (const psfc::run::Stage& s : e.stages) { /* s.bbc, s.fields, s.weights, s.swarm */ }
 //   e.hash;   // "sha256:…" of everything that affects the result, field contents included
 //
 // A single-bbc experiment file:
@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,7 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/fitness.hpp"
 #include "psfc/pso/options.hpp"
+#include "psfc/run/field_source.hpp"
 
 namespace psfc::run {
 
@@ -66,7 +68,7 @@ inline constexpr int kExperimentVersion = 1;
 /// generated.
 struct Protection {
   double penalty = 100.0;  ///< "penalty": per unit of fitness lost on a protected field; 0 = off
-  std::optional<std::vector<std::filesystem::path>> fields;  ///< "fields": the protected fields instead
+  std::optional<std::vector<FieldSource>> fields;  ///< "fields": the protected fields instead
 };
 
 /// How a stage scores a candidate on its training fields ("objective"; see stage_objective.hpp).
@@ -97,7 +99,7 @@ struct Stage {
   cdb::RuleCoding coding = cdb::RuleCoding::single(7);
   Objective objective;                            ///< "objective"
   std::size_t noise_repeats = 1;                  ///< "noise_repeats": each training field under this many noise draws (with sonar_noise_std_m > 0)
-  std::vector<std::filesystem::path> field_files; ///< "fields", resolved against `file`
+  std::vector<FieldSource> fields;                ///< "fields": files resolved against `file`, and generated sets
   Weights weights;                                ///< "weights": c1..c4 of eq. 5
   pso::Options swarm = stage_swarm_defaults();    ///< "swarm" (its seed and initial positions: see swarm_options)
   bool seed_base = true;                          ///< "swarm"/"seed_base": the base table's codes are particle 0
@@ -108,7 +110,7 @@ struct Stage {
 
 /// What a full table is judged on (staged experiments; psfc-eval --experiment, Table II).
 struct Evaluation {
-  std::vector<std::filesystem::path> field_files;  ///< "fields", resolved against the file
+  std::vector<FieldSource> fields;                 ///< "fields": files resolved against the file, and generated sets
   Weights weights;                                 ///< "weights"
 };
 
@@ -134,6 +136,10 @@ struct Experiment {
   cdb::RuleTable base_table;         ///< that table, loaded
   std::vector<Stage> stages;         ///< one for a single-bbc experiment
   std::optional<Evaluation> evaluation;  ///< "evaluation" (staged only), else none
+  /// "sets": named field sets to judge a table on that the optimisation never sees, e.g.
+  /// {"validation": {"fields": [...], "weights": {...}}, "test": {...}} (psfc-eval --set NAME).
+  /// Not in the hash: they do not change what the run finds.
+  std::map<std::string, Evaluation> sets;
   int threads = 0;                   ///< "threads" (>= 1 in the file); 0 = absent: all cores
                                      ///< (does not change the result)
   OutputPaths output;                ///< "output"
@@ -154,7 +160,7 @@ struct Experiment {
 
 /// The evaluation fields of an experiment: its "evaluation" fields, else the union of the
 /// stages' fields in order of first appearance.
-[[nodiscard]] std::vector<std::filesystem::path> evaluation_fields(const Experiment& e);
+[[nodiscard]] std::vector<FieldSource> evaluation_fields(const Experiment& e);
 /// The weights a full table is judged with: "evaluation" weights, else the single stage's.
 /// Throws std::invalid_argument for a staged experiment without "evaluation".
 [[nodiscard]] Weights evaluation_weights(const Experiment& e);

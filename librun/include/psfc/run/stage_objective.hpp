@@ -30,20 +30,9 @@
 #include "psfc/eval/field.hpp"
 #include "psfc/pso/problem.hpp"
 #include "psfc/run/experiment.hpp"
+#include "psfc/run/field_source.hpp"
 
 namespace psfc::run {
-
-using WorldPtr = std::shared_ptr<const eval::World>;
-
-/// Loads each field file once and hands out shared worlds.
-class WorldCache {
- public:
-  WorldPtr get(const std::filesystem::path& file);
-  std::vector<WorldPtr> get(const std::vector<std::filesystem::path>& files);
-
- private:
-  std::map<std::string, WorldPtr> worlds_;
-};
 
 /// Batch options of a stage: threads, sonar noise (seeded by the stage seed).
 eval::BatchOptions batch_options(const Stage& stage, int threads);
