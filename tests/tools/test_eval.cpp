@@ -183,10 +183,10 @@ TEST_CASE("bad input and misuse exit with status 2") {
   CHECK(missing.err.find("nosuch.json") != std::string::npos);
 }
 
+// Not built under AddressSanitizer: its shadow memory alone reserves far more address space
+// than the limit this test sets (Catch2 v2 has no SKIP, so the case is left out, not faked).
+#if !defined(__SANITIZE_ADDRESS__)
 TEST_CASE("a field too large for the memory at hand: status 2 and one line naming the file") {
-#if defined(__SANITIZE_ADDRESS__)
-  SKIP("AddressSanitizer reserves more address space than the limit this test sets");
-#else
   // 1 x 1 km, within the loader's limits, needs about 45 MB of geometry; 80 MB of address
   // space in all is not enough for that beside the program itself.
   const fs::path dir = fresh_dir("eval-memory");
@@ -198,8 +198,8 @@ TEST_CASE("a field too large for the memory at hand: status 2 and one line namin
   CHECK_THAT(r.err, Catch::Matchers::StartsWith("psfc-eval: " + hall + ": (root): out of memory"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.out.empty());
-#endif
 }
+#endif
 
 TEST_CASE("the trace option writes one CSV per field, a row per simulated step") {
   const fs::path dir = fresh_dir("eval-trace");
