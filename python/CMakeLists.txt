@@ -18,8 +18,8 @@ configure_file(psfc/__init__.py ${PROJECT_BINARY_DIR}/python/psfc/__init__.py CO
 set(PSFC_PYTHON_INSTALL_DIR
   "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
   CACHE STRING "Where cmake --install puts the Python package psfc (relative: under the prefix)")
-install(TARGETS _psfc LIBRARY DESTINATION ${PSFC_PYTHON_INSTALL_DIR}/psfc)
-install(FILES psfc/__init__.py DESTINATION ${PSFC_PYTHON_INSTALL_DIR}/psfc)
+install(TARGETS _psfc LIBRARY DESTINATION ${PSFC_PYTHON_INSTALL_DIR}/psfc COMPONENT python)
+install(FILES psfc/__init__.py DESTINATION ${PSFC_PYTHON_INSTALL_DIR}/psfc COMPONENT python)
 
 # The pytest suite (tests/python) as one ctest: the module from this build, and the build's
 # tools (PSFC_BIN_DIR) to compare against psfc-eval --json and psfc-optimize.
@@ -28,6 +28,6 @@ if(BUILD_TESTING AND NOT PSFC_FUZZ)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("python: pytest tests/python" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PSFC_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PSFC_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PSFC_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PSFC_SOURCE_DIR=${PROJECT_SOURCE_DIR};PSFC_BUILD_DIR=${PROJECT_BINARY_DIR};PSFC_CMAKE=${CMAKE_COMMAND};PSFC_PYTHON_INSTALL_DIR=${PSFC_PYTHON_INSTALL_DIR}"
     TIMEOUT 300)
 endif()
