@@ -136,7 +136,10 @@ MinimizeResult minimize(const std::vector<double>& lower, const std::vector<doub
       for (py::ssize_t j = 0; j < cols; ++j) b(i, j) = x(i, j);
     py::object returned = callable(batch);
     auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(returned);
-    if (!values) throw py::error_already_set();
+    if (!values) {  // ensure() clears the conversion's error: say what was wrong here
+      throw py::type_error("psfc.pso.minimize: the fitness must return numbers (a 1-D float array), got " +
+                           py::repr(returned).cast<std::string>().substr(0, 80));
+    }
     if (values.ndim() != 1 || values.shape(0) != rows) {
       throw py::value_error("psfc.pso.minimize: the fitness must return one value per row: a 1-D array of " +
                             std::to_string(rows) + " values for a batch of shape (" + std::to_string(rows) + ", " +

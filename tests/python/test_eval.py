@@ -138,3 +138,26 @@ def test_tables_load_and_save(tmp_path):
     assert psfc.rule_table_from_json(t.to_json()).text() == t.text()
     with pytest.raises(ValueError, match="bbc outside"):
         t.codes(8)
+
+
+def test_the_gil_is_released_while_cpp_evaluates():
+    import threading
+    import time
+    ticks, stop = [], threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    worker = threading.Thread(target=tick)
+    worker.start()
+    time.sleep(0.01)
+    start = time.perf_counter()
+    psfc.evaluate("sfcr", FIELD_FILES * 4, threads=1)
+    end = time.perf_counter()
+    stop.set()
+    worker.join()
+    assert end - start > 0.05  # long enough to tell
+    inside = [t for t in ticks if start + 0.01 < t < end - 0.01]
+    assert len(inside) >= 5, (end - start, len(inside))

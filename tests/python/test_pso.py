@@ -113,6 +113,8 @@ def test_options_are_libpsos_names_and_checks():
 def test_fitness_errors_reach_python():
     with pytest.raises(ValueError, match="one value per row"):
         psfc.pso.minimize([0] * 3, [1] * 3, [False] * 3, lambda x: x[:1, 0], max_iterations=3)
+    with pytest.raises(TypeError, match="must return numbers"):
+        psfc.pso.minimize([0] * 3, [1] * 3, [False] * 3, lambda x: ["a"] * len(x), max_iterations=3)
     with pytest.raises(ZeroDivisionError):
         psfc.pso.minimize([0] * 3, [1] * 3, [False] * 3, lambda x: 1 / 0, max_iterations=3)
     # the module is still usable afterwards
