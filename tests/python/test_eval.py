@@ -161,3 +161,12 @@ def test_the_gil_is_released_while_cpp_evaluates():
     assert end - start > 0.05  # long enough to tell
     inside = [t for t in ticks if start + 0.01 < t < end - 0.01]
     assert len(inside) >= 5, (end - start, len(inside))
+
+
+def test_python_threads_evaluate_at_once_with_the_same_results():
+    from concurrent.futures import ThreadPoolExecutor
+    fields = [psfc.load_field(f) for f in FIELD_FILES]
+    alone = [psfc.evaluate("sfcr", [f]).total for f in fields]
+    with ThreadPoolExecutor(4) as pool:
+        together = list(pool.map(lambda f: psfc.evaluate("sfcr", [f], threads=1).total, fields))
+    assert together == alone
