@@ -182,15 +182,21 @@ std::vector<FieldSource> read_fields(JsonObjectReader& r, const fs::path& file, 
   return out;
 }
 
-cdb::RuleTable read_base(const std::string& base, const fs::path& file, JsonObjectReader& r) {
+// A named table ("sfcr") or a rule-table file relative to `file`, read from r's `key`.
+cdb::RuleTable read_table_reference(const std::string& name, const fs::path& file, JsonObjectReader& r,
+                                    const char* key) {
   const auto names = cdb::named_table_names();
-  if (std::find(names.begin(), names.end(), base) != names.end()) return cdb::named_table(base);
-  const fs::path p = relative_to(file, base);
-  if (fs::is_directory(p)) r.fail("base", "expected \"sfcr\" or a rule-table file, got a directory: " + p.string());
+  if (std::find(names.begin(), names.end(), name) != names.end()) return cdb::named_table(name);
+  const fs::path p = relative_to(file, name);
+  if (fs::is_directory(p)) r.fail(key, "expected \"sfcr\" or a rule-table file, got a directory: " + p.string());
   if (!fs::is_regular_file(p)) {
-    r.fail("base", "expected \"sfcr\" or a rule-table file, no such file: " + p.string());
+    r.fail(key, "expected \"sfcr\" or a rule-table file, no such file: " + p.string());
   }
-  return referred(r.file(), r.pointer("base"), [&] { return cdb::load_rule_table(p); });
+  return referred(r.file(), r.pointer(key), [&] { return cdb::load_rule_table(p); });
+}
+
+cdb::RuleTable read_base(const std::string& base, const fs::path& file, JsonObjectReader& r) {
+  return read_table_reference(base, file, r, "base");
 }
 
 nlohmann::json table_identity(const cdb::RuleTable& table) {
@@ -274,6 +280,10 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
     JsonObjectReader p = root.object("protect");
     s.protect.penalty = p.number_or("penalty", s.protect.penalty, io::kNonNegative);
     if (p.has("fields")) s.protect.fields = read_fields(p, file, protected_contents);
+    if (p.has("against")) {
+      if (!s.protect.fields) p.fail("against", "compares the protected \"fields\" with a table: give \"fields\" too");
+      s.protect.against = read_table_reference(p.string("against"), file, p, "against");
+    }
     p.finish();
   }
   if (root.has("objective")) s.objective = read_objective(root.object("objective"));
@@ -293,6 +303,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   if (s.coding.is_single()) out.canonical["bbc"] = s.bbc;
   else out.canonical["bbcs"] = s.coding.bbcs();
   if (s.protect.fields) out.canonical["protect"]["fields"] = protected_contents;
+  if (s.protect.against) out.canonical["protect"]["against"] = table_identity(*s.protect.against);
   if (!s.objective.is_default()) out.canonical["objective"] = objective_json(s.objective);
   if (s.noise_repeats != 1) out.canonical["noise_repeats"] = s.noise_repeats;
   return out;

@@ -89,14 +89,27 @@ StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
     }
   }
   if (penalty_ > 0.0 && !protected_worlds.empty()) {
-    const auto scores = eval::evaluate_table(protected_worlds, base_controller, protected_weights, options);
-    protected_index_ = visited(scores, stage.coding, noisy);
-    if (!protected_index_.empty()) {
-      protected_.evaluator = std::make_unique<eval::BatchEvaluator>(
-          pick(protected_worlds, protected_index_), base, stage.coding, protected_weights, options);
-      Eigen::MatrixXd per_field(1, static_cast<Eigen::Index>(protected_index_.size()));
-      protected_.evaluator->evaluate_fields(base_codes, per_field);
-      protected_.base.assign(per_field.data(), per_field.data() + per_field.size());
+    if (stage.protect.against) {
+      // Compared with another table: the shortcut (a field's value is the base's) no longer
+      // gives the compared value, so every protected field is rolled out.
+      const cdb::Controller reference(*stage.protect.against, options.behaviours);
+      const auto scores = eval::evaluate_table(protected_worlds, reference, protected_weights, options);
+      for (std::size_t i = 0; i < scores.size(); ++i) {
+        protected_index_.push_back(i);
+        protected_.base.push_back(scores[i].terms.total);
+      }
+      protected_.evaluator = std::make_unique<eval::BatchEvaluator>(protected_worlds, base, stage.coding,
+                                                                    protected_weights, options);
+    } else {
+      const auto scores = eval::evaluate_table(protected_worlds, base_controller, protected_weights, options);
+      protected_index_ = visited(scores, stage.coding, noisy);
+      if (!protected_index_.empty()) {
+        protected_.evaluator = std::make_unique<eval::BatchEvaluator>(
+            pick(protected_worlds, protected_index_), base, stage.coding, protected_weights, options);
+        Eigen::MatrixXd per_field(1, static_cast<Eigen::Index>(protected_index_.size()));
+        protected_.evaluator->evaluate_fields(base_codes, per_field);
+        protected_.base.assign(per_field.data(), per_field.data() + per_field.size());
+      }
     }
   }
   Eigen::VectorXd base_value(1);

@@ -11,6 +11,7 @@
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/run/checkpoint.hpp"
 #include "psfc/run/experiment.hpp"
+#include "run_support.hpp"
 #include "psfc/eval/generator.hpp"
 #include "psfc/pso/options_json.hpp"
 #include "psfc/run/staged_run.hpp"
@@ -22,16 +23,9 @@ using namespace psfc;
 
 namespace {
 
-const fs::path kFields = PSFC_FIELDS_DIR;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("psfc-run-" + name + "-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+using test::fresh_dir;
+using test::kFields;
+using test::write_text;
 
 std::string stage_file(int bbc, const std::string& field, int iterations) {
   return R"({"format": "psfc-experiment", "version": 1, "name": "s)" + std::to_string(bbc) + R"(", "bbc": )" +

@@ -65,10 +65,13 @@ inline constexpr int kExperimentVersion = 1;
 /// weights. With seed_base the base is in the swarm, so the result never scores worse than it.
 /// With "fields", exactly those fields are protected (with the stage's weights) and the
 /// training fields are not: e.g. the hand-made fields of Table II while the training set is
-/// generated.
+/// generated. With "against" (only beside "fields"), the protected fields are compared with that
+/// table's fitness instead of the base's: a fine-tuning stage whose base is an optimised table
+/// can then be held to "never worse than SFCR" on Table II's fields (experiments/general-table2.json).
 struct Protection {
   double penalty = 100.0;  ///< "penalty": per unit of fitness lost on a protected field; 0 = off
   std::optional<std::vector<FieldSource>> fields;  ///< "fields": the protected fields instead
+  std::optional<cdb::RuleTable> against;  ///< "against": "sfcr" or a rule-table file (relative to the experiment file)
 };
 
 /// How a stage scores a candidate on its training fields ("objective"; see stage_objective.hpp).

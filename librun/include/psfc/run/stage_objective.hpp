@@ -4,7 +4,10 @@
 //   objective = A(f_1 .. f_n) + unreached_penalty · Σ_training (targets not reached)
 //             + code_penalty · (codes differing from the base table's)
 //             + penalty · ( Σ_training max(0, f − f_base)    [unless protect.fields is given]
-//                         + Σ_protected max(0, f_p − f_p,base) )
+//                         + Σ_protected max(0, f_p − f_p,ref) )
+//
+// with f_p,ref the protected field's fitness under the base table, or under protect.against
+// when given.
 //
 // with A the sum of eq. 5 over the training fields (the default), or the sum plus tail_weight ×
 // n × the mean of the worst tail_fraction of them (Objective in experiment.hpp). A training field
@@ -56,7 +59,7 @@ class StageObjective {
   void operator()(const Eigen::Ref<const Eigen::MatrixXd>& positions,
                   Eigen::Ref<Eigen::VectorXd> fitness) const;
 
-  /// The base codes' objective (no penalty by construction).
+  /// The base codes' objective (no penalty by construction, unless protect.against is given).
   double base_objective() const noexcept { return base_objective_; }
   /// Fields rolled out per candidate (training, protected) after the shortcut.
   std::size_t rolled_training() const noexcept { return training_index_.size(); }
