@@ -1,7 +1,8 @@
 // psfc-bench: how fast the evaluator runs (SPEC §2 simulator, §6 fitness): robot steps per
 // second on one core, rollouts per second, the speed-up from 1 to all threads of the batch
-// evaluator, and the per-step cost on generated fields of 50 to 400 segments. A benchmark, not
-// a test: it asserts nothing.
+// evaluator, the per-step cost on generated fields of 50 to 400 segments, and the geometry's
+// memory per field (shipped, generated per family, and fields up to the loader's limits) with
+// its build time. A benchmark, not a test: it asserts nothing.
 //
 //   psfc-bench --fields experiments/fields [--json] [--seconds 2]
 //
@@ -31,6 +32,7 @@
 #include "psfc/eval/batch.hpp"
 #include "psfc/eval/collision.hpp"
 #include "psfc/eval/fitness.hpp"
+#include "psfc/eval/generator.hpp"
 #include "psfc/eval/noise.hpp"
 #include "psfc/eval/rollout.hpp"
 
@@ -273,6 +275,21 @@ int main(int argc, char** argv) {
       generated_memory.push_back({{"segments", sizes[i]}, {"bytes", g.memory_bytes()}, {"table_cell_m", g.sonar_table.cell_size_m()}});
     }
 
+    // 4b. Memory per generated field (psfc-fields generate, 10 × 10 m): what a training set of
+    // hundreds holds. 50 of each family at densities 0.3 and 0.7, seed 1.
+    nlohmann::json family_memory = nlohmann::json::array();
+    for (const std::string_view family : eval::kFamilyNames) {
+      std::vector<std::shared_ptr<const eval::World>> ws;
+      for (const double density : {0.3, 0.7}) {
+        eval::GeneratorOptions options;
+        options.family = eval::family_from_string(family);
+        options.density = density;
+        for (eval::Field& f : eval::generate_fields(options, 1, 50)) ws.push_back(std::make_shared<const eval::World>(eval::make_world(std::move(f))));
+      }
+      const auto [mean_bytes, max_bytes] = memory_summary(ws);
+      family_memory.push_back({{"family", family}, {"fields", ws.size()}, {"mean_bytes", mean_bytes}, {"max_bytes", max_bytes}});
+    }
+
     // 5. Fields beyond the office: build time and memory.
     nlohmann::json large = nlohmann::json::array();
     for (const LargeField& f : large_fields()) {
@@ -308,6 +325,7 @@ int main(int argc, char** argv) {
                                   {"memory_shipped_fields_mean_bytes", shipped_mean_bytes},
                                   {"memory_shipped_fields_max_bytes", shipped_max_bytes},
                                   {"memory_generated_fields", generated_memory},
+                                  {"memory_per_family", family_memory},
                                   {"large_fields", large}};
       std::printf("%s\n", out.dump(2).c_str());
     } else {
@@ -329,6 +347,11 @@ int main(int argc, char** argv) {
       for (const auto& g : generated_memory) {
         std::printf("  generated %4d segments: %7.0f KB (table cells %.3f m)\n", g["segments"].get<int>(),
                     g["bytes"].get<double>() / 1e3, g["table_cell_m"].get<double>());
+      }
+      std::printf("geometry memory per generated field (10x10 m, densities 0.3 and 0.7, seed 1):\n");
+      for (const auto& g : family_memory) {
+        std::printf("  %-9s %3zu fields: mean %5.0f KB, max %5.0f KB\n", g["family"].get<std::string>().c_str(),
+                    g["fields"].get<std::size_t>(), g["mean_bytes"].get<double>() / 1e3, g["max_bytes"].get<double>() / 1e3);
       }
       std::printf("large fields (geometry build, once per field):\n");
       for (const auto& f : large) {
