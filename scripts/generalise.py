@@ -1,19 +1,25 @@
 """The generalisation protocol of experiments/general.json: train / validation / test.
 
-    scripts/generalise              the protocol, then the report (about 15 minutes here)
+    scripts/generalise              protocol, table2, report (the time it took: results/generalisation.md)
     scripts/generalise objectives   which training objective generalises better, on validation
+    scripts/generalise table2       Table II's fine-tuning stage (experiments/general-table2.json)
     scripts/generalise report       the report again from the committed runs
 
 The protocol (every choice on validation, the test sets judged once, at the end):
   1. train experiments/general.json with swarm seeds 1, 2, 3 (all eight bbcs' codes at once, on
-     its training fields);
+     its training fields: 200 generated of five families, sparse and cluttered, and the 15 hand
+     fields);
   2. choose among them on the validation set by the rule below; the chosen table becomes
      results/general.json;
   3. judge the chosen table and SFCR on the test set (the training families, seeds never seen)
      and on the unseen family (pillars, never in training), without and with sonar noise, and
      on the 15 hand fields (Table II);
-  4. the learning curve: train on 25, 50, 100, 200, 400, 800 generated fields (the 15 hand fields
+  4. the learning curve: train on 20, 50, 100, 200, 400, 800 generated fields (the 15 hand fields
      with each) at one evaluation budget, judged on their own training fields and on the test set.
+  5. (table2) Table II's target, worse than SFCR on no hand field, is met by a documented
+     fine-tuning stage: results/general.json continued on its own training set and objective with
+     the hand fields protected against SFCR (results/general-table2.json); the test sets judge
+     it too.
 
 The choice rule, fixed before any run: among the candidates whose validation reach rate (fields
 with every target reached) is at least SFCR's, the lowest mean eq. 5 fitness on validation
@@ -40,7 +46,7 @@ GENERAL = os.path.join(ROOT, "experiments", "general.json")
 OUT = os.path.join(ROOT, "results", "generalisation")
 NOISE_STD_M = 0.05  # the robustness check: 5 cm per echo
 SEEDS = [1, 2, 3]
-CURVE_SIZES = [25, 50, 100, 200, 400, 800]
+CURVE_SIZES = [20, 50, 100, 200, 400, 800]
 CURVE_BUDGET = 1200  # distinct evaluations per learning-curve run
 TRAIN_FAMILIES = ["office", "corridor", "rooms", "u_trap", "tour"]
 
@@ -281,10 +287,10 @@ def protocol():
     t0 = time.time()
     curve = []
     for size in CURVE_SIZES:
-        per_family = size // len(TRAIN_FAMILIES)
+        per_set = size // (2 * len(TRAIN_FAMILIES))  # each family has a sparse and a cluttered set
 
-        def change(e, per_family=per_family):
-            e["fields"] = [f if not isinstance(f, dict) else dict(f, count=per_family) for f in e["fields"]]
+        def change(e, per_set=per_set):
+            e["fields"] = [f if not isinstance(f, dict) else dict(f, count=per_set) for f in e["fields"]]
             e["swarm"]["max_evaluations"] = CURVE_BUDGET
             e["swarm"]["max_iterations"] = 1000
             e["sets"]["own"] = {"fields": e["fields"], "weights": e["weights"]}
@@ -313,15 +319,32 @@ def protocol():
     dump(os.path.join(OUT, "protocol.json"), summary)
 
 
+def table2():
+    """Table II's fine-tuning stage: experiments/general-table2.json continues results/general.json
+    on the same training set and objective, the hand fields protected against SFCR; the result is
+    judged on the hand fields and, as the issue asks of a fine-tuned table, on the test sets too."""
+    started = time.time()
+    experiment = os.path.join(ROOT, "experiments", "general-table2.json")
+    run([os.path.join(TOOLS, "psfc-optimize"), experiment, "--quiet"])
+    table = os.path.join(ROOT, "results", "general-table2.json")
+    for field_set in ("train", "test", "test_unseen", "hand"):
+        evaluate(table, experiment, field_set, "general-table2")
+    for field_set in ("test", "test_unseen"):
+        evaluate(table, experiment, field_set, "general-table2", noise=True)
+    dump(os.path.join(OUT, "table2.json"), {"seconds": time.time() - started})
+
+
 if __name__ == "__main__":
-    steps = sys.argv[1:] or ["protocol", "report"]
+    steps = sys.argv[1:] or ["protocol", "table2", "report"]
     for step in steps:
         if step == "objectives":
             objectives()
         elif step == "protocol":
             protocol()
+        elif step == "table2":
+            table2()
         elif step == "report":
             import generalise_report
             generalise_report.write(OUT, ROOT)
         else:
-            sys.exit(f"scripts/generalise: unknown step '{step}' (objectives, protocol, report)")
+            sys.exit(f"scripts/generalise: unknown step '{step}' (objectives, protocol, table2, report)")

@@ -23,6 +23,18 @@ def yes(flag):
     return "**met**" if flag else "**missed**"
 
 
+def target_lines(c_test, c_all, c_unseen):
+    """The issue's three targets, met or missed, on each part of the test set."""
+    lines = []
+    for label, c in (("training families", c_test), ("all 500", c_all), ("unseen family (pillars)", c_unseen)):
+        t = c["targets"]
+        lines.append(f"- {label}: reach ≥ SFCR + 5 pp {yes(t['reach_plus_5pp'])} "
+                     f"({pct(c['ffcr']['reach_rate'])} against {pct(c['sfcr']['reach_rate'])}); mean fitness ≤ 0.85 × SFCR "
+                     f"{yes(t['fitness_at_most_0.85'])} ({c['fitness_ratio']:.3f}); paired difference CI below 0 "
+                     f"{yes(t['difference_ci_below_0'])} ({ci(c['mean_difference_ci'])}).")
+    return lines
+
+
 def table_rows(rows):
     lines = ["| set | fields | reach FFCR | reach SFCR | mean fitness FFCR | mean fitness SFCR | FFCR / SFCR | paired difference, 95 % CI | wins / ties / losses |",
              "|---|---:|---|---|---|---|---:|---|---|"]
@@ -117,6 +129,39 @@ def pictures(out_dir, test, unseen, families, protocol):
     plt.close(fig)
 
 
+def table2_section(out, ev, sfcr_hand, sfcr_test, sfcr_unseen, sfcr_noise, sfcr_noise_unseen, sfcr_train):
+    """The fine-tuned table (scripts/generalise table2) on the hand fields and, again, on the test sets."""
+    tuned = {s: ev("general-table2-" + s) for s in ("hand", "test", "test_unseen", "train", "test-noise", "test_unseen-noise")}
+    c_hand = g.compare(tuned["hand"], sfcr_hand)
+    c_test = g.compare(tuned["test"], sfcr_test)
+    c_unseen = g.compare(tuned["test_unseen"], sfcr_unseen)
+    c_all = g.compare({"fields": tuned["test"]["fields"] + tuned["test_unseen"]["fields"]},
+                      {"fields": sfcr_test["fields"] + sfcr_unseen["fields"]})
+    seconds = g.load(os.path.join(out, "table2.json"))["seconds"]
+    stage = g.load(os.path.join(g.ROOT, "experiments", "general-table2.json"))
+    penalty, swarm = stage["protect"]["penalty"], stage["swarm"]
+    lines = ["", "## Table II's fine-tuning stage (`results/general-table2.json`)", "",
+             "`experiments/general-table2.json` continues `results/general.json` (its codes are particle 0) on the",
+             f"same training fields and objective for {swarm['max_iterations']} iterations (a one-code local search after every",
+             f"{swarm['local_search_stall']} iteration without progress), with the 15 hand fields protected against SFCR",
+             f"(`\"protect\": {{\"penalty\": {penalty}, \"fields\": [hand], \"against\": \"sfcr\"}}`: {penalty} per unit of",
+             "fitness lost to SFCR on any of them, a hard constraint in effect). The settings were chosen on the hand",
+             "fields themselves (penalty 100 and 1,000 left 8 and 5 fields worse), never on a test set.",
+             f"It took {seconds:.0f} s. On the hand fields it is better than SFCR on",
+             f"{c_hand['wins']}, equal on {c_hand['ties']}, worse on {c_hand['losses']}.", "",
+             "| field | fine-tuned | SFCR | fine-tuned reaches | SFCR reaches |", "|---|---:|---:|---|---|"]
+    for a, b in zip(tuned["hand"]["fields"], sfcr_hand["fields"]):
+        lines.append(f"| {a['field']} | {a['fitness']:.4f} | {b['fitness']:.4f} | {'yes' if a['reached'] else 'no'} | {'yes' if b['reached'] else 'no'} |")
+    lines += ["", "The fine-tuned table on the test sets (judged once, as the chosen table was):", ""]
+    lines += table_rows([("test, training families", c_test), ("test, unseen family (pillars)", c_unseen), ("test, all 500", c_all),
+                         ("test with noise, training families", g.compare(tuned["test-noise"], sfcr_noise)),
+                         ("test with noise, unseen family", g.compare(tuned["test_unseen-noise"], sfcr_noise_unseen)),
+                         ("training (215)", g.compare(tuned["train"], sfcr_train))])
+    lines += [""]
+    lines += target_lines(c_test, c_all, c_unseen)
+    return lines
+
+
 def write(out, root):
     ev = lambda name: g.load(os.path.join(out, "evals", name + ".json"))
     protocol = g.load(os.path.join(out, "protocol.json"))
@@ -155,11 +200,14 @@ def write(out, root):
         "## The protocol",
         "",
         "- **Training** (what the swarm sees): 200 generated fields, 40 each of office, corridor, rooms,",
-        "  u_trap and tour (seed 1), and the 15 hand fields. All eight bbcs' 100 codes are searched at",
-        "  once (`\"bbcs\": \"all\"`), SFCR's codes as one particle, against the whole table's objective.",
-        "- **Validation**: 100 more (20 per training family, seed 2). Choices are made here only.",
-        "- **Test**: 400 more of the training families (80 each, seed 3) and 100 of a family that",
-        "  training never used, **pillars** (seed 3), reported on its own. Judged once, at the end.",
+        "  u_trap and tour, half of them sparse (density 0.3, seed 1) and half cluttered (0.7, seed 11),",
+        "  and the 15 hand fields. All eight bbcs' 100 codes are searched at once (`\"bbcs\": \"all\"`),",
+        "  SFCR's codes as one particle, against the whole table's objective.",
+        "- **Validation**: 100 more (10 + 10 per training family, seeds 2 and 12). Choices are made here only.",
+        "- **Test**: 400 more of the training families (40 + 40 each, seeds 3 and 13) and 100 of a family",
+        "  that training never used, **pillars** (50 + 50, seeds 3 and 13), reported on its own. Judged",
+        "  once, at the end. Every field is drawn by `eval::generate_field` (generator version 1) and",
+        "  solvable by the planner; its time limit follows the planned path (`planner.hpp`).",
         "- **Choice rule**, fixed before any run: among the candidates whose validation reach rate is",
         "  at least SFCR's, the lowest mean validation fitness.",
         "",
@@ -186,12 +234,17 @@ def write(out, root):
     lines += ["## Test", ""] + table_rows([("test, training families", c_test), ("test, unseen family (pillars)", c_unseen),
                                            ("test, all 500", c_all)])
     lines += ["", "Targets (the issue's), on the 400 test fields of the training families and on all 500:", ""]
-    for label, c in (("training families", c_test), ("all 500", c_all), ("unseen family (pillars)", c_unseen)):
-        t = c["targets"]
-        lines.append(f"- {label}: reach ≥ SFCR + 5 pp {yes(t['reach_plus_5pp'])} "
-                     f"({pct(c['ffcr']['reach_rate'])} against {pct(c['sfcr']['reach_rate'])}); mean fitness ≤ 0.85 × SFCR "
-                     f"{yes(t['fitness_at_most_0.85'])} ({c['fitness_ratio']:.3f}); paired difference CI below 0 "
-                     f"{yes(t['difference_ci_below_0'])} ({ci(c['mean_difference_ci'])}).")
+    lines += target_lines(c_test, c_all, c_unseen)
+    lines += ["", "How the paired differences are spread (FFCR − SFCR per field, test, all 500):", ""]
+    diffs = sorted(((a["fitness"] - b["fitness"], a["field"]) for a, b in zip(*[t["fields"] for t in test_all])), reverse=True)
+    values = [d for d, _ in diffs]
+    import statistics
+    lines += [f"- median {statistics.median(values):+.3f}; quartiles {values[3 * len(values) // 4]:+.3f} and {values[len(values) // 4]:+.3f};",
+              f"- the five largest losses: " + ", ".join(f"{n} {d:+.2f}" for d, n in diffs[:5]) + ";",
+              f"- the mean without the two largest losses: {statistics.fmean(values[2:]):+.3f}.",
+              "", "So the mean is carried by a few fields where the optimised robot collides again and again (the coll",
+              "term counts collision episodes), while the median field is about even: the optimised table wins more",
+              "fields than it loses, by little.", ""]
     lines += ["", "Per family (test fields; pillars unseen):", ""] + table_rows(list(families.items()))
     lines += ["", "The four terms, mean per field:", ""] + terms_rows([("test, training families", c_test), ("unseen (pillars)", c_unseen)])
     lines += ["", "![FFCR against SFCR per test field](test-fitness.png)", "",
@@ -209,6 +262,9 @@ def write(out, root):
     for a, b in zip(*[h["fields"] for h in hand]):
         lines.append(f"| {a['field']} | {a['fitness']:.4f} | {b['fitness']:.4f} | {'yes' if a['reached'] else 'no'} | {'yes' if b['reached'] else 'no'} |")
 
+    if os.path.exists(os.path.join(out, "evals", "general-table2-hand.json")):
+        lines += table2_section(out, ev, hand[1], test[1], unseen[1], noise[1], noise_unseen[1], train[1])
+
     lines += ["", "## Learning curve", "",
               f"Training on more generated fields (an equal share of each training family, with the 15 hand fields), each "
               f"run at {g.CURVE_BUDGET} distinct evaluations, judged on its own training fields and on the 400 test fields:", "",
@@ -222,6 +278,11 @@ def write(out, root):
     timing = protocol["timing_s"]
     lines += ["## Time", "",
               f"`scripts/generalise` (protocol and report) took {timing['total'] / 60:.1f} minutes here (2 cores): "
-              + ", ".join(f"{k} {v:.0f} s" for k, v in timing.items() if k != "total") + ".", ""]
+              + ", ".join(f"{k} {v:.0f} s" for k, v in timing.items() if k != "total") + "."]
+    table2_path = os.path.join(out, "table2.json")
+    if os.path.exists(table2_path):
+        t2 = g.load(table2_path)["seconds"]
+        lines += [f"The table2 step took {t2:.0f} s more: {(timing['total'] + t2) / 60:.1f} minutes for the default steps."]
+    lines += [""]
     with open(os.path.join(root, "results", "generalisation.md"), "w") as f:
         f.write("\n".join(lines))
