@@ -142,8 +142,8 @@ def table2_section(out, ev, sfcr_hand, sfcr_test, sfcr_unseen, sfcr_noise, sfcr_
     penalty, swarm = stage["protect"]["penalty"], stage["swarm"]
     lines = ["", "## Table II's fine-tuning stage (`results/general-table2.json`)", "",
              "`experiments/general-table2.json` continues `results/general.json` (its codes are particle 0) on the",
-             f"same training fields and objective for {swarm['max_iterations']} iterations (a one-code local search after every",
-             f"{swarm['local_search_stall']} iteration without progress), with the 15 hand fields protected against SFCR",
+             f"same training fields and objective for {swarm['max_iterations']} iterations (a one-code local search once the",
+             f"best has not improved for {swarm['local_search_stall']} iteration(s)), with the 15 hand fields protected against SFCR",
              f"(`\"protect\": {{\"penalty\": {penalty}, \"fields\": [hand], \"against\": \"sfcr\"}}`: {penalty} per unit of",
              "fitness lost to SFCR on any of them, a hard constraint in effect). The settings were chosen on the hand",
              "fields themselves (penalty 100 and 1,000 left 8 and 5 fields worse), never on a test set.",
