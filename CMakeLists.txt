@@ -57,6 +57,32 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Debian installs the C++ flavour under its own folder: ask for it by that name.
 find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 find_package(CLI11 REQUIRED)
+# An optional dependency's option: on by default when its package was found; asked for without
+# it, an error that names the package.
+macro(psfc_option_when_found name found doc packages)
+  if(${found})
+    option(${name} "${doc}" ON)
+  else()
+    option(${name} "${doc}" OFF)
+    if(${name})
+      message(FATAL_ERROR "psfc: ${name}=ON needs ${packages}")
+    endif()
+    message(STATUS "psfc: ${name} off: no ${packages} found (scripts/setup installs it)")
+  endif()
+endmacro()
+
+# pagmo2 (libpagmo-dev): CMA-ES as one more baseline of psfc-baseline behaviours, on when found.
+# Off in sanitizer and fuzz builds: Eigen frees memory by another rule under ASan
+# (__SANITIZE_ADDRESS__ turns off its "glibc malloc is aligned" shortcut), and pagmo's inline
+# destructors then free, the ASan way, Eigen vectors that the uninstrumented libpagmo allocated
+# the other way (measured: a heap-buffer-overflow report in ~cmaes). Release builds agree.
+if(PSFC_SANITIZE OR PSFC_FUZZ)
+  message(STATUS "psfc: PSFC_PAGMO off: pagmo's Eigen members do not cross into a sanitizer build (see CMakeLists.txt)")
+  set(PSFC_PAGMO OFF)
+else()
+  find_package(Pagmo CONFIG QUIET)
+  psfc_option_when_found(PSFC_PAGMO Pagmo_FOUND "psfc-baseline behaviours offers pagmo2's CMA-ES" "pagmo2 (libpagmo-dev)")
+endif()
 
 # The Python module (python/): on when pybind11 and Python's headers are found. Debian's
 # interpreter by default (/usr/bin/python3, with python3-numpy and pybind11-dev), not whatever
@@ -73,15 +99,30 @@ else()
   if(Python3_FOUND)
     find_package(pybind11 CONFIG QUIET)
   endif()
+  set(_psfc_python_found OFF)
   if(Python3_FOUND AND pybind11_FOUND)
-    option(PSFC_PYTHON "Build the Python module psfc (pybind11)" ON)
-  else()
-    option(PSFC_PYTHON "Build the Python module psfc (pybind11)" OFF)
-    if(PSFC_PYTHON)
-      message(FATAL_ERROR "psfc: PSFC_PYTHON=ON needs pybind11 (pybind11-dev) and Python 3 headers (python3-dev)")
-    endif()
-    message(STATUS "psfc: Python module off: pybind11 or Python 3 headers not found (scripts/setup installs them)")
+    set(_psfc_python_found ON)
   endif()
+  psfc_option_when_found(PSFC_PYTHON _psfc_python_found "Build the Python module psfc (pybind11)"
+                         "pybind11 (pybind11-dev) and Python 3 headers (python3-dev)")
+endif()
+
+# MPI (libmpi/, the target psfc_mpi; psfc-optimize and psfc-eval under mpirun): on when MPI's
+# C++ compiler support is found (scripts/setup installs Open MPI). Only MPI's C API is used, so
+# the deprecated C++ bindings are skipped. Off in fuzz builds: they build only the loaders'
+# fuzz targets, which never talk MPI. Off in sanitizer builds: Open MPI's plugins (MCA
+# components, loaded with dlopen and closed by MPI_Finalize) leak, and LeakSanitizer reports
+# them from "<unknown module>", which no suppression by library name can match (measured:
+# psfc-eval under mpirun -np 2 in build-asan, 122,410 bytes in 3,359 allocations, every test
+# failing). The MPI code paths are the Release suite's "mpi: ..." tests.
+if(PSFC_FUZZ OR PSFC_SANITIZE)
+  message(STATUS "psfc: PSFC_MPI off: Open MPI's plugins leak under the sanitizers (see CMakeLists.txt)")
+  set(PSFC_MPI OFF)
+else()
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX QUIET)
+  psfc_option_when_found(PSFC_MPI MPI_CXX_FOUND "Build the MPI driver (libmpi, psfc-optimize and psfc-eval under mpirun)"
+                         "MPI (libopenmpi-dev, openmpi-bin)")
 endif()
 
 add_subdirectory(libio)
@@ -89,6 +130,9 @@ add_subdirectory(libpso)
 add_subdirectory(libcdb)
 add_subdirectory(evaluator)
 add_subdirectory(librun)
+if(PSFC_MPI)
+  add_subdirectory(libmpi)
+endif()
 add_subdirectory(tools)
 if(PSFC_PYTHON)
   add_subdirectory(python)
@@ -116,6 +160,10 @@ find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
 find_dependency(OpenMP COMPONENTS CXX)
 find_dependency(OpenSSL COMPONENTS Crypto)
+if(@PSFC_MPI@)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_dependency(MPI COMPONENTS CXX)
+endif()
 include(${CMAKE_CURRENT_LIST_DIR}/psfcTargets.cmake)
 ]] @ONLY)
 install(FILES

@@ -1,5 +1,6 @@
 # libcdb: the Context Dependent Blending controller (SPEC §2 zones, §4, §7). Knows no swarm.
 add_library(psfc_cdb
+  src/behaviour_coding.cpp
   src/behaviours.cpp
   src/context.cpp
   src/controller.cpp

@@ -35,8 +35,10 @@ def target_lines(c_test, c_all, c_unseen):
     return lines
 
 
-def table_rows(rows):
-    lines = ["| set | fields | reach FFCR | reach SFCR | mean fitness FFCR | mean fitness SFCR | FFCR / SFCR | paired difference, 95 % CI | wins / ties / losses |",
+def table_rows(rows, a_label="FFCR", b_label="SFCR"):
+    """Paired comparison rows (label, g.compare(a, b)) as a Markdown table."""
+    lines = [f"| set | fields | reach {a_label} | reach {b_label} | mean fitness {a_label} | mean fitness {b_label} | "
+             f"{a_label} / {b_label} | paired difference, 95 % CI | wins / ties / losses |",
              "|---|---:|---|---|---|---|---:|---|---|"]
     for label, c in rows:
         lines.append(

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <omp.h>
 
@@ -26,14 +27,18 @@ BatchEvaluator::BatchEvaluator(std::vector<std::shared_ptr<const World>> worlds,
   for (std::size_t f = 0; f < worlds_.size(); ++f) {
     if (!worlds_[f]) throw std::invalid_argument("BatchEvaluator: field " + std::to_string(f) + " is null");
   }
-  const cdb::Controller check(base_, options_.behaviours);  // throws for a bad table or behaviours
+  if (options_.behaviours) base_.behaviours = options_.behaviours;
+  const cdb::Controller check(base_);  // throws for a bad table or behaviours
 }
 
 cdb::RuleTable BatchEvaluator::table_for(const Eigen::Ref<const Eigen::VectorXd>& codes) const {
   const auto length = static_cast<Eigen::Index>(coding_.dimension());
-  if (codes.size() != length) {
+  const auto tuned = static_cast<Eigen::Index>(options_.behaviour_coding.dimension());
+  if (codes.size() != length + tuned) {
     throw std::invalid_argument("BatchEvaluator: a particle for bbcs " + coding_.label() + " has " +
-                                std::to_string(length) + " codes, got " + std::to_string(codes.size()));
+                                std::to_string(length) + " codes" +
+                                (tuned > 0 ? " and " + std::to_string(tuned) + " behaviour parameters" : std::string()) +
+                                ", got " + std::to_string(codes.size()) + " numbers");
   }
   std::array<int, 128> ints{};  // the longest coding, all eight bbcs, has 100
   for (Eigen::Index j = 0; j < length; ++j) {
@@ -45,7 +50,12 @@ cdb::RuleTable BatchEvaluator::table_for(const Eigen::Ref<const Eigen::VectorXd>
     }
     ints[static_cast<std::size_t>(j)] = static_cast<int>(std::lround(c));
   }
-  return coding_.decode(base_, std::span<const int>(ints.data(), static_cast<std::size_t>(length)));
+  cdb::RuleTable table = coding_.decode(base_, std::span<const int>(ints.data(), static_cast<std::size_t>(length)));
+  if (tuned > 0) {
+    std::vector<double> values(codes.data() + length, codes.data() + length + tuned);
+    table.behaviours = options_.behaviour_coding.decode(base_.behaviours.value_or(cdb::BehaviourParams{}), values);
+  }
+  return table;
 }
 
 void BatchEvaluator::evaluate_fields(const Eigen::Ref<const Eigen::MatrixXd>& positions,
@@ -73,28 +83,18 @@ void BatchEvaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions
                                 " x " + std::to_string(per_field.cols()) + ", expected " + std::to_string(rows) +
                                 " x " + std::to_string(fields));
   }
-  // Controllers first (this may throw), then the parallel loop, which cannot.
-  std::vector<cdb::Controller> controllers;
-  controllers.reserve(static_cast<std::size_t>(rows));
-  for (Eigen::Index p = 0; p < rows; ++p) {
-    controllers.emplace_back(table_for(positions.row(p).transpose()), options_.behaviours);
-  }
   std::vector<double> results(static_cast<std::size_t>(rows * fields));
   std::vector<int> missed(unreached != nullptr ? results.size() : 0);
-  const long long work = static_cast<long long>(rows) * static_cast<long long>(fields);
+  if (distributor_) {
+    distributor_->evaluate(*this, positions, results, missed);
+  } else {
+    // Controllers first (this may throw), then the parallel loop, which cannot.
+    const std::vector<cdb::Controller> controllers = this->controllers(positions);
+    const long long work = static_cast<long long>(rows) * static_cast<long long>(fields);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(thread_count(options_.threads))
-  for (long long k = 0; k < work; ++k) {
-    const auto p = static_cast<std::size_t>(k / fields);
-    const auto f = static_cast<std::size_t>(k % fields);
-    RolloutOptions ro = options_.rollout;
-    ro.noise.field_index = f;   // noise keyed by the work item, never by the thread
-    ro.noise.rollout_index = p;
-    const RolloutOutcome outcome = rollout(*worlds_[f], controllers[p], ro);
-    results[static_cast<std::size_t>(k)] = fitness(outcome, weights_).total;
-    if (!missed.empty()) {
-      int count = 0;
-      for (int t = 0; t < outcome.target_count; ++t) count += outcome.targets[static_cast<std::size_t>(t)].reached ? 0 : 1;
-      missed[static_cast<std::size_t>(k)] = count;
+    for (long long k = 0; k < work; ++k) {
+      rollout_pair(controllers, static_cast<std::size_t>(k / fields), static_cast<std::size_t>(k % fields),
+                   results[static_cast<std::size_t>(k)], missed.empty() ? nullptr : &missed[static_cast<std::size_t>(k)]);
     }
   }
   for (Eigen::Index p = 0; p < rows; ++p) {
@@ -102,6 +102,55 @@ void BatchEvaluator::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions
       per_field(p, f) = results[static_cast<std::size_t>(p * fields + f)];
       if (unreached != nullptr) (*unreached)(p, f) = missed[static_cast<std::size_t>(p * fields + f)];
     }
+  }
+}
+
+std::vector<cdb::Controller> BatchEvaluator::controllers(const Eigen::Ref<const Eigen::MatrixXd>& positions) const {
+  std::vector<cdb::Controller> out;
+  out.reserve(static_cast<std::size_t>(positions.rows()));
+  for (Eigen::Index p = 0; p < positions.rows(); ++p) {
+    out.emplace_back(table_for(positions.row(p).transpose()));
+  }
+  return out;
+}
+
+void BatchEvaluator::rollout_pair(const std::vector<cdb::Controller>& controllers, std::size_t p, std::size_t f,
+                                  double& value, int* missed) const {
+  RolloutOptions ro = options_.rollout;
+  ro.noise.field_index = f;   // noise keyed by the work item, never by the thread
+  ro.noise.rollout_index = p;
+  const RolloutOutcome outcome = rollout(*worlds_[f], controllers[p], ro);
+  value = fitness(outcome, weights_).total;
+  if (missed != nullptr) {
+    int count = 0;
+    for (int t = 0; t < outcome.target_count; ++t) count += outcome.targets[static_cast<std::size_t>(t)].reached ? 0 : 1;
+    *missed = count;
+  }
+}
+
+void BatchEvaluator::evaluate_pairs(const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                                    std::span<const std::uint32_t> pairs, std::span<double> values,
+                                    std::span<int> missed) const {
+  const std::size_t fields = worlds_.size();
+  const auto work = static_cast<std::size_t>(positions.rows()) * fields;
+  if (values.size() != pairs.size() || (!missed.empty() && missed.size() != pairs.size())) {
+    throw std::invalid_argument("BatchEvaluator::evaluate_pairs: " + std::to_string(pairs.size()) + " pairs but " +
+                                std::to_string(values.size()) + " values and " + std::to_string(missed.size()) +
+                                " unreached counts");
+  }
+  for (const std::uint32_t k : pairs) {
+    if (k >= work) {
+      throw std::invalid_argument("BatchEvaluator::evaluate_pairs: pair " + std::to_string(k) + " outside the " +
+                                  std::to_string(work) + " of this batch");
+    }
+  }
+  const std::vector<cdb::Controller> controllers = this->controllers(positions);
+  const long long count = static_cast<long long>(pairs.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(thread_count(options_.threads))
+  for (long long i = 0; i < count; ++i) {
+    const std::size_t k = pairs[static_cast<std::size_t>(i)];
+    rollout_pair(controllers, k / fields, k % fields, values[static_cast<std::size_t>(i)],
+                 missed.empty() ? nullptr : &missed[static_cast<std::size_t>(i)]);
   }
 }
 
@@ -123,28 +172,42 @@ void BatchEvaluator::operator()(const Eigen::Ref<const Eigen::MatrixXd>& positio
 std::vector<FieldScore> evaluate_table(const std::vector<std::shared_ptr<const World>>& worlds,
                                        const cdb::Controller& controller, const Weights& weights,
                                        const BatchOptions& options) {
-  for (std::size_t f = 0; f < worlds.size(); ++f) {
+  std::vector<std::size_t> all(worlds.size());
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = f;
+  return evaluate_table(worlds, controller, weights, options, all);
+}
+
+std::vector<FieldScore> evaluate_table(const std::vector<std::shared_ptr<const World>>& worlds,
+                                       const cdb::Controller& controller, const Weights& weights,
+                                       const BatchOptions& options, std::span<const std::size_t> fields) {
+  for (const std::size_t f : fields) {
+    if (f >= worlds.size()) throw std::invalid_argument("evaluate_table: field " + std::to_string(f) + " of " + std::to_string(worlds.size()));
     if (!worlds[f]) throw std::invalid_argument("evaluate_table: field " + std::to_string(f) + " is null");
   }
   std::vector<RolloutOutcome> outcomes(worlds.size());
-  const long long count = static_cast<long long>(worlds.size());
+  const long long count = static_cast<long long>(fields.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(thread_count(options.threads))
-  for (long long f = 0; f < count; ++f) {
+  for (long long i = 0; i < count; ++i) {
+    const std::size_t f = fields[static_cast<std::size_t>(i)];
     RolloutOptions ro = options.rollout;
     ro.noise.field_index = static_cast<std::uint64_t>(f);
     ro.noise.rollout_index = 0;
-    outcomes[static_cast<std::size_t>(f)] = rollout(*worlds[static_cast<std::size_t>(f)], controller, ro);
+    outcomes[f] = rollout(*worlds[f], controller, ro);
   }
   std::vector<FieldScore> scores(worlds.size());
-  for (std::size_t f = 0; f < worlds.size(); ++f) {
-    scores[f].field = worlds[f]->field.name;
-    scores[f].outcome = outcomes[f];
-    scores[f].terms = fitness(outcomes[f], weights);
-    bool all = true;
-    for (int i = 0; i < outcomes[f].target_count; ++i) all = all && outcomes[f].targets[static_cast<std::size_t>(i)].reached;
-    scores[f].reached_all = all;
-  }
+  for (const std::size_t f : fields) scores[f] = field_score(*worlds[f], outcomes[f], weights);
   return scores;
+}
+
+FieldScore field_score(const World& world, const RolloutOutcome& outcome, const Weights& weights) {
+  FieldScore score;
+  score.field = world.field.name;
+  score.outcome = outcome;
+  score.terms = fitness(outcome, weights);
+  bool all = true;
+  for (int i = 0; i < outcome.target_count; ++i) all = all && outcome.targets[static_cast<std::size_t>(i)].reached;
+  score.reached_all = all;
+  return score;
 }
 
 }  // namespace psfc::eval

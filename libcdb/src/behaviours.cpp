@@ -223,6 +223,51 @@ BehaviourParams BehaviourParams::from_vector(std::span<const double> values, TNo
   return p;
 }
 
+BehaviourParams BehaviourParams::repaired(std::span<const double> values, TNorm t_norm) {
+  const std::size_t expected = parameter_names().size();
+  if (values.size() != expected) {
+    invalid("expected " + std::to_string(expected) + " numbers, got " + std::to_string(values.size()));
+  }
+  BehaviourParams p;
+  p.t_norm = t_norm;
+  std::size_t i = 0;
+  for_each_number(p, [&](const std::string& name, double& x, Kind, double lo, double hi) {
+    const double v = values[i++];
+    if (!std::isfinite(v)) invalid(name + " is not finite");
+    x = std::clamp(v, lo, hi);
+  });
+  const auto bounds = parameter_bounds();
+  const auto names = parameter_names();
+  const auto range_of = [&](const char* name) {
+    return bounds[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
+  };
+  const auto positive = [](double& width) {
+    if (width < kRepairGap) width = kRepairGap;
+  };
+  // `floor`: the least the lower value may be (kRepairGap for a width that must be positive).
+  const auto ordered = [&](double& lower, double& upper, double floor, const char* upper_name) {
+    if (lower < upper && lower >= floor) return;
+    if (lower > upper) std::swap(lower, upper);
+    lower = std::max(lower, floor);
+    if (upper - lower >= kRepairGap) return;
+    const double top = range_of(upper_name).second;
+    if (lower + kRepairGap <= top) {
+      upper = lower + kRepairGap;
+    } else {
+      upper = top;
+      lower = top - kRepairGap;
+    }
+  };
+  positive(p.wall.angle_band_m);
+  positive(p.obs.balance_band_m);
+  ordered(p.goal.near_full_m, p.goal.near_zero_m, 0.0, "goal.near_zero_m");
+  ordered(p.goal.side_peak_rad, p.goal.behind_full_rad, kRepairGap, "goal.behind_full_rad");
+  ordered(p.wall.distance_band_m, p.wall.reference_m, kRepairGap, "wall.reference_m");
+  ordered(p.obs.very_near_full_m, p.obs.very_near_zero_m, 0.0, "obs.very_near_zero_m");
+  p.validate();
+  return p;
+}
+
 std::vector<std::string> BehaviourParams::parameter_names() {
   std::vector<std::string> out;
   BehaviourParams p;

@@ -8,6 +8,8 @@
 
 namespace psfc::cdb {
 
+Controller::Controller(RuleTable table) : Controller(table, table.behaviours.value_or(BehaviourParams{})) {}
+
 Controller::Controller(RuleTable table, BehaviourParams behaviours)
     : table_(std::move(table)), behaviours_(behaviours) {
   validate(table_);

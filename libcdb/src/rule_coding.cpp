@@ -19,7 +19,10 @@ RuleCoding::RuleCoding(std::vector<int> bbcs) : bbcs_(std::move(bbcs)) {
 
 RuleCoding RuleCoding::all() { return RuleCoding({0, 1, 2, 3, 4, 5, 6, 7}); }
 
+RuleCoding RuleCoding::none() { return RuleCoding(); }
+
 std::string RuleCoding::label() const {
+  if (bbcs_.empty()) return "none";
   if (*this == all()) return "all";
   std::string out;
   for (const int bbc : bbcs_) {

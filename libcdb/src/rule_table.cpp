@@ -60,6 +60,7 @@ nlohmann::ordered_json ordered(const RuleTable& table) {
     bbcs.push_back({{"bbc", k}, {"codes", codes}});
   }
   out["bbcs"] = bbcs;
+  if (table.behaviours) out["behaviour_parameters"] = nlohmann::ordered_json(to_json(*table.behaviours));
   out["provenance"] = nlohmann::ordered_json(table.provenance);
   return out;
 }
@@ -305,6 +306,9 @@ RuleTable rule_table_from_json(const nlohmann::json& json, const std::string& fi
     table.bbcs[k] = rules;
   }
 
+  if (const nlohmann::json* b = root.optional_value("behaviour_parameters")) {
+    table.behaviours = behaviour_params_from_json(*b, file, root.pointer("behaviour_parameters"));
+  }
   if (const nlohmann::json* p = root.optional_value("provenance")) {
     if (!p->is_object()) root.fail("provenance", "expected an object, got " + io::json_type_name(*p));
     table.provenance = *p;

@@ -5,7 +5,8 @@ namespace psfc::pso::detail {
 LocalSearch::LocalSearch(const Problem& problem, std::size_t stall_after) : stall_after_(stall_after) {
   std::size_t count = 0;
   if (stall_after > 0)
-    for (const Variable& v : problem.variables) count += static_cast<std::size_t>(v.upper - v.lower);
+    for (const Variable& v : problem.variables)
+      if (v.kind == VariableKind::integer) count += static_cast<std::size_t>(v.upper - v.lower);
   neighbours_.resize(static_cast<Eigen::Index>(count), static_cast<Eigen::Index>(problem.dimension()));
   fitness_.resize(static_cast<Eigen::Index>(count));
   evaluated_.assign(count, 0);
@@ -15,6 +16,7 @@ std::ptrdiff_t LocalSearch::search(const Problem& problem, BatchEvaluation& eval
                                    double best_fitness) {
   std::size_t m = 0;
   for (std::size_t d = 0; d < problem.dimension(); ++d) {
+    if (problem.variables[d].kind != VariableKind::integer) continue;  // continuous: kept as the best's
     const double lo = problem.variables[d].lower, hi = problem.variables[d].upper;
     for (double value = lo; value <= hi; value += 1.0) {
       if (value == best(static_cast<Eigen::Index>(d))) continue;

@@ -1,7 +1,8 @@
 #pragma once
-// Local search on the swarm's best (Options::local_search_stall; all-integer problems): when
-// the best has not improved for `stall_after` iterations in a row, an iteration scores the
-// best's one-coordinate neighbours instead of moving the particles (one steepest-descent step),
+// Local search on the swarm's best (Options::local_search_stall; the integer dimensions of an
+// integer or mixed problem): when the best has not improved for `stall_after` iterations in a
+// row, an iteration scores the best's one-integer-coordinate neighbours (continuous coordinates
+// kept as the best's) instead of moving the particles (one steepest-descent step),
 // and the descent goes on while it improves the best. When no neighbour is better the best is
 // a local optimum ("polished") and the swarm moves again until it finds a new best.
 
@@ -20,7 +21,8 @@ namespace psfc::pso::detail {
 class LocalSearch {
  public:
   LocalSearch() = default;
-  /// Off when `stall_after` is 0; else room for Σ (upper − lower) neighbours.
+  /// Off when `stall_after` is 0; else room for Σ (upper − lower) neighbours, over the integer
+  /// dimensions.
   LocalSearch(const Problem& problem, std::size_t stall_after);
 
   bool enabled() const noexcept { return stall_after_ > 0; }

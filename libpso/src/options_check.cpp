@@ -1,5 +1,6 @@
 #include "options_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -29,8 +30,10 @@ void check_options(const Problem& problem, const Options& o) {
   }
   if (!(o.mutation_probability >= 0.0 && o.mutation_probability <= 1.0))
     bad("mutation_probability must be in [0, 1]");
-  if (o.local_search_stall > 0 && !problem.all_integer())
-    bad("local_search_stall needs an all-integer problem (it searches one-coordinate changes)");
+  if (o.local_search_stall > 0 &&
+      std::none_of(problem.variables.begin(), problem.variables.end(),
+                   [](const Variable& v) { return v.kind == VariableKind::integer; }))
+    bad("local_search_stall needs at least one integer dimension (it searches one-integer-coordinate changes)");
   if (std::isnan(o.stopping.target_fitness)) bad("stopping.target_fitness must not be NaN");
   if (!(o.stopping.wall_time_s >= 0.0)) bad("stopping.wall_time_s must be >= 0");
   if (o.initial_positions.size() > o.swarm_size)

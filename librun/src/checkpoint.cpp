@@ -19,7 +19,7 @@ void check_swarm_state(const nlohmann::json& state, const std::string& file, con
                        const Checkpoint& c) {
   const Stage& stage = e.stages[c.stage];
   const pso::Problem problem =
-      stage_problem(stage.bbc, [](const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd> f) { f.setZero(); });
+      stage_problem(stage, [](const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Ref<Eigen::VectorXd> f) { f.setZero(); });
   (void)pso::Swarm::from_state(problem, swarm_options(stage, c.table), state, file, "/swarm");
 }
 

@@ -145,6 +145,19 @@ std::vector<FieldSource> read_generated(const nlohmann::json& entry, const std::
 // Reads a "fields" list: field files (each loaded, and so validated, once here, so a bad field
 // is reported before any optimisation starts) and generated sets. Returns the fields' JSON for
 // the hash.
+
+// What a named path is, without throwing: a name the system refuses (too long, a loop of links)
+// is reported as missing, with the system's reason in `reason` (found by fuzz-experiment: a
+// 4,000-character field name threw std::filesystem::filesystem_error).
+enum class PathKind { file, directory, missing };
+PathKind path_kind(const fs::path& p, std::string& reason) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(p, ec);
+  reason = ec && ec != std::errc::no_such_file_or_directory ? " (" + ec.message() + ")" : "";
+  if (fs::is_directory(status)) return PathKind::directory;
+  return fs::is_regular_file(status) ? PathKind::file : PathKind::missing;
+}
+
 std::vector<FieldSource> read_fields(JsonObjectReader& r, const fs::path& file, nlohmann::json& contents) {
   const nlohmann::json& list = r.array("fields");
   if (list.empty()) r.fail("fields", "expected at least one field file or generated set");
@@ -170,8 +183,10 @@ std::vector<FieldSource> read_fields(JsonObjectReader& r, const fs::path& file, 
       throw InputError(r.file(), at, "expected a field file name (a string) or a generated set (an object), got " + io::json_type_name(list[i]));
     }
     const fs::path p = relative_to(file, list[i].get<std::string>());
-    if (fs::is_directory(p)) throw InputError(r.file(), at, "expected a field file, got a directory: " + p.string());
-    if (!fs::is_regular_file(p)) throw InputError(r.file(), at, "no such field file: " + p.string());
+    std::string reason;
+    const PathKind kind = path_kind(p, reason);
+    if (kind == PathKind::directory) throw InputError(r.file(), at, "expected a field file, got a directory: " + p.string());
+    if (kind != PathKind::file) throw InputError(r.file(), at, "no such field file: " + p.string() + reason);
     contents.push_back(referred(r.file(), at, [&] {
       nlohmann::json doc = io::read_json_file(p);
       (void)field_from_json(doc, p.string());  // validates
@@ -188,10 +203,10 @@ cdb::RuleTable read_table_reference(const std::string& name, const fs::path& fil
   const auto names = cdb::named_table_names();
   if (std::find(names.begin(), names.end(), name) != names.end()) return cdb::named_table(name);
   const fs::path p = relative_to(file, name);
-  if (fs::is_directory(p)) r.fail(key, "expected \"sfcr\" or a rule-table file, got a directory: " + p.string());
-  if (!fs::is_regular_file(p)) {
-    r.fail(key, "expected \"sfcr\" or a rule-table file, no such file: " + p.string());
-  }
+  std::string reason;
+  const PathKind kind = path_kind(p, reason);
+  if (kind == PathKind::directory) r.fail(key, "expected \"sfcr\" or a rule-table file, got a directory: " + p.string());
+  if (kind != PathKind::file) r.fail(key, "expected \"sfcr\" or a rule-table file, no such file: " + p.string() + reason);
   return referred(r.file(), r.pointer(key), [&] { return cdb::load_rule_table(p); });
 }
 
@@ -206,7 +221,32 @@ nlohmann::json table_identity(const cdb::RuleTable& table) {
   return j;
 }
 
-// "bbc": N, or "bbcs": [N, ...] or "all".
+// "bbc": N, or "bbcs": [N, ...], "all" or "none"; and "behaviours": [patterns].
+void read_behaviours(JsonObjectReader& root, Stage& s) {
+  if (!root.has("behaviours")) return;
+  const nlohmann::json& v = root.value("behaviours");
+  std::vector<std::string> patterns;
+  if (v.is_string()) patterns.push_back(v.get<std::string>());
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_string()) {
+        throw InputError(root.file(), io::json_pointer_append(root.pointer("behaviours"), i),
+                         "expected a parameter name or pattern (a string), got " + io::json_type_name(v[i]));
+      }
+      patterns.push_back(v[i].get<std::string>());
+    }
+  }
+  if (patterns.empty()) {
+    root.fail("behaviours", "expected \"all\" or a non-empty array of behaviour parameter names or patterns "
+                            "(\"goal\", \"wall.v_mps[*\", \"obs.very_near_full_m\"), got " + v.dump());
+  }
+  try {
+    s.behaviours = cdb::BehaviourCoding::select(patterns);
+  } catch (const std::invalid_argument& e) {
+    root.fail("behaviours", e.what());
+  }
+}
+
 void read_coding(JsonObjectReader& root, Stage& s) {
   if (!root.has("bbcs")) {
     s.bbc = root.integer("bbc", 0, cdb::kBbcCount - 1);
@@ -215,6 +255,12 @@ void read_coding(JsonObjectReader& root, Stage& s) {
   }
   if (root.has("bbc")) root.fail("bbcs", "give \"bbc\" (one) or \"bbcs\" (several), not both");
   const nlohmann::json& v = root.value("bbcs");
+  if (v == "none") {
+    if (!root.has("behaviours")) root.fail("bbcs", "\"none\" searches no code: give \"behaviours\" to tune");
+    s.coding = cdb::RuleCoding::none();
+    s.bbc = -1;
+    return;
+  }
   std::vector<int> bbcs;
   if (v.is_string() && v.get<std::string>() == "all") {
     bbcs = cdb::RuleCoding::all().bbcs();
@@ -229,7 +275,7 @@ void read_coding(JsonObjectReader& root, Stage& s) {
       bbcs.push_back(bbc);
     }
   } else {
-    root.fail("bbcs", "expected \"all\" or a non-empty array of bbcs 0..7, got " + v.dump());
+    root.fail("bbcs", "expected \"all\", \"none\" or a non-empty array of bbcs 0..7, got " + v.dump());
   }
   s.coding = cdb::RuleCoding(bbcs);
   s.bbc = s.coding.is_single() ? bbcs.front() : -1;
@@ -271,6 +317,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   s.name = root.string("name");
   s.description = root.string_or("description", "");
   read_coding(root, s);
+  read_behaviours(root, s);
   nlohmann::json field_contents;
   s.fields = read_fields(root, file, field_contents);
   s.weights = read_weights(root.object("weights"));
@@ -306,6 +353,7 @@ StageRead read_stage(JsonObjectReader& root, const fs::path& file) {
   if (s.protect.against) out.canonical["protect"]["against"] = table_identity(*s.protect.against);
   if (!s.objective.is_default()) out.canonical["objective"] = objective_json(s.objective);
   if (s.noise_repeats != 1) out.canonical["noise_repeats"] = s.noise_repeats;
+  if (!s.behaviours.empty()) out.canonical["behaviours"] = s.behaviours.names();
   return out;
 }
 
@@ -376,8 +424,10 @@ Experiment load_experiment(const fs::path& path, const ExperimentOverrides& over
         throw InputError(file, at, "expected a stage experiment file (a string), got " + io::json_type_name(list[i]));
       }
       const fs::path stage_path = relative_to(path, list[i].get<std::string>());
-      if (fs::is_directory(stage_path)) throw InputError(file, at, "expected a stage experiment file, got a directory: " + stage_path.string());
-      if (!fs::is_regular_file(stage_path)) throw InputError(file, at, "no such stage file: " + stage_path.string());
+      std::string reason;
+      const PathKind kind = path_kind(stage_path, reason);
+      if (kind == PathKind::directory) throw InputError(file, at, "expected a stage experiment file, got a directory: " + stage_path.string());
+      if (kind != PathKind::file) throw InputError(file, at, "no such stage file: " + stage_path.string() + reason);
       StageRead s = referred(file, at, [&] {
         const nlohmann::json stage_doc = io::read_json_file(stage_path);
         JsonObjectReader stage_root(stage_doc, stage_path.string());
@@ -445,11 +495,17 @@ pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base) {
   pso::Options o = stage.swarm;
   o.seed = stage.seed;
   o.initial_positions.clear();
-  if (stage.seed_base) {
-    const std::vector<int> codes = stage.coding.encode(base);
-    o.initial_positions.push_back(std::vector<double>(codes.begin(), codes.end()));
-  }
+  if (stage.seed_base) o.initial_positions.push_back(base_position(stage, base));
   return o;
+}
+
+std::vector<double> base_position(const Stage& stage, const cdb::RuleTable& base) {
+  const std::vector<int> codes = stage.coding.encode(base);
+  std::vector<double> out(codes.begin(), codes.end());
+  const std::vector<double> values = stage.behaviours.encode(base.behaviours.value_or(cdb::BehaviourParams{}));
+  const auto bounds = stage.behaviours.bounds();
+  for (std::size_t k = 0; k < values.size(); ++k) out.push_back(std::clamp(values[k], bounds[k].first, bounds[k].second));
+  return out;
 }
 
 std::vector<FieldSource> evaluation_fields(const Experiment& e) {

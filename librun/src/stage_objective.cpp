@@ -14,11 +14,20 @@ eval::BatchOptions batch_options(const Stage& stage, int threads) {
   o.threads = threads;
   o.rollout.noise.std_m = stage.sonar_noise_std_m;
   o.rollout.noise.seed = stage.seed;
+  o.behaviour_coding = stage.behaviours;
   return o;
 }
 
 pso::Problem stage_problem(const cdb::RuleCoding& coding, pso::BatchFitness fitness) {
   return pso::Problem::integer(coding.dimension(), -1, 1, std::move(fitness));
+}
+
+pso::Problem stage_problem(const Stage& stage, pso::BatchFitness fitness) {
+  pso::Problem problem = stage_problem(stage.coding, std::move(fitness));
+  for (const auto& [lower, upper] : stage.behaviours.bounds()) {
+    problem.variables.push_back({lower, upper, pso::VariableKind::continuous});
+  }
+  return problem;
 }
 
 namespace {
@@ -30,12 +39,13 @@ std::vector<WorldPtr> pick(const std::vector<WorldPtr>& worlds, const std::vecto
 }
 
 // Which worlds must be rolled out per candidate: those whose base rollout enters one of the
-// coding's bbcs (all of them when the sonars are noisy: the noise then differs per candidate).
+// coding's bbcs (all of them when the sonars are noisy, the noise then differing per candidate,
+// or when the behaviours are tuned, which changes every rollout).
 std::vector<std::size_t> visited(const std::vector<eval::FieldScore>& base_scores, const cdb::RuleCoding& coding,
-                                 bool noisy) {
+                                 bool every) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < base_scores.size(); ++i) {
-    bool enters = noisy;
+    bool enters = every;
     for (const int bbc : coding.bbcs()) enters = enters || base_scores[i].outcome.steps_per_bbc[static_cast<std::size_t>(bbc)] > 0;
     if (enters) out.push_back(i);
   }
@@ -64,12 +74,22 @@ StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
                                const eval::Weights& protected_weights, int threads, bool protect_training)
     : penalty_(stage.protect.penalty), protect_training_(protect_training), objective_(stage.objective) {
   const eval::BatchOptions options = batch_options(stage, threads);
-  const bool noisy = stage.sonar_noise_std_m > 0.0;
+  // Sonar noise differs per candidate, tuned behaviours change every trajectory: no shortcut.
+  const bool every_field = stage.sonar_noise_std_m > 0.0 || !stage.behaviours.empty();
   const std::vector<WorldPtr> training = repeated(training_fields, stage.noise_repeats);
-  const cdb::Controller base_controller(base, options.behaviours);
   base_codes_ = stage.coding.encode(base);
-  Eigen::MatrixXd base_codes(1, static_cast<Eigen::Index>(base_codes_.size()));
-  for (std::size_t i = 0; i < base_codes_.size(); ++i) base_codes(0, static_cast<Eigen::Index>(i)) = base_codes_[i];
+  // The base as the search sees it: codes, then its behaviour parameters clamped to the box
+  // (what particle 0 holds), so "never worse than the base" compares with what it can hold.
+  const std::vector<double> base_point = base_position(stage, base);
+  Eigen::MatrixXd base_codes(1, static_cast<Eigen::Index>(base_point.size()));
+  for (std::size_t i = 0; i < base_point.size(); ++i) base_codes(0, static_cast<Eigen::Index>(i)) = base_point[i];
+  cdb::RuleTable base_table = base;
+  if (!stage.behaviours.empty()) {
+    base_table.behaviours =
+        stage.behaviours.decode(base.behaviours.value_or(cdb::BehaviourParams{}),
+                                std::span<const double>(base_point.data() + base_codes_.size(), stage.behaviours.dimension()));
+  }
+  const cdb::Controller base_controller(base_table);
 
   const auto training_scores = eval::evaluate_table(training, base_controller, stage.weights, options);
   training_base_all_.resize(training.size());
@@ -78,7 +98,7 @@ StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
     training_base_all_[i] = training_scores[i].terms.total;
     training_base_unreached_[i] = unreached_targets(training_scores[i].outcome);
   }
-  training_index_ = visited(training_scores, stage.coding, noisy);
+  training_index_ = visited(training_scores, stage.coding, every_field);
   if (!training_index_.empty()) {
     training_.evaluator = std::make_unique<eval::BatchEvaluator>(pick(training, training_index_), base,
                                                                  stage.coding, stage.weights, options);
@@ -92,7 +112,7 @@ StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
     if (stage.protect.against) {
       // Compared with another table: the shortcut (a field's value is the base's) no longer
       // gives the compared value, so every protected field is rolled out.
-      const cdb::Controller reference(*stage.protect.against, options.behaviours);
+      const cdb::Controller reference(*stage.protect.against);
       const auto scores = eval::evaluate_table(protected_worlds, reference, protected_weights, options);
       for (std::size_t i = 0; i < scores.size(); ++i) {
         protected_index_.push_back(i);
@@ -102,7 +122,7 @@ StageObjective::StageObjective(const Stage& stage, const cdb::RuleTable& base,
                                                                     protected_weights, options);
     } else {
       const auto scores = eval::evaluate_table(protected_worlds, base_controller, protected_weights, options);
-      protected_index_ = visited(scores, stage.coding, noisy);
+      protected_index_ = visited(scores, stage.coding, every_field);
       if (!protected_index_.empty()) {
         protected_.evaluator = std::make_unique<eval::BatchEvaluator>(
             pick(protected_worlds, protected_index_), base, stage.coding, protected_weights, options);

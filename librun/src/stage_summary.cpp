@@ -99,6 +99,10 @@ nlohmann::json to_json(const StageSummary& s) {
       j["rules"][key] = cdb::describe_bbc_rules(bbcs[k], s.rules.at(k));
     }
   }
+  if (!s.behaviours.empty()) {
+    j["behaviours"] = nlohmann::json::object();
+    for (const auto& [name, value] : s.behaviours) j["behaviours"][name] = value;
+  }
   return j;
 }
 
@@ -115,7 +119,7 @@ StageSummary stage_summary_from_json(const nlohmann::json& json, const std::stri
     std::vector<int> bbcs;
     for (const double b : r.number_array("bbcs", 0, {.min = 0.0, .max = cdb::kBbcCount - 1})) bbcs.push_back(static_cast<int>(b));
     try {
-      s.coding = cdb::RuleCoding(bbcs);
+      s.coding = bbcs.empty() ? cdb::RuleCoding::none() : cdb::RuleCoding(bbcs);
     } catch (const std::invalid_argument& e) {
       r.fail("bbcs", e.what());
     }
@@ -153,6 +157,12 @@ StageSummary stage_summary_from_json(const nlohmann::json& json, const std::stri
   }
   codes.finish();
   (void)r.value("rules");  // the codes in words: derived, rewritten from the codes
+  if (r.has("behaviours")) {
+    io::JsonObjectReader tuned = r.object("behaviours");
+    const nlohmann::json& values = r.value("behaviours");
+    for (auto it = values.begin(); it != values.end(); ++it) s.behaviours.emplace_back(it.key(), tuned.number(it.key()));
+    tuned.finish();
+  }
   r.finish();
   return s;
 }

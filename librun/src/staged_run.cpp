@@ -117,8 +117,9 @@ void StagedRun::start_stage() {
     objective_ = std::make_unique<StageObjective>(stage, table_, stage_worlds_[stage_], protected_worlds_,
                                                   protected_weights, experiment_.threads);
   }
+  if (options_.distributor) objective_->set_distributor(options_.distributor);
   StageObjective* objective = objective_.get();
-  pso::Problem problem = stage_problem(stage.coding, [objective](const Eigen::Ref<const Eigen::MatrixXd>& x,
+  pso::Problem problem = stage_problem(stage, [objective](const Eigen::Ref<const Eigen::MatrixXd>& x,
                                                               Eigen::Ref<Eigen::VectorXd> f) { (*objective)(x, f); });
   const pso::Options options = swarm_options(stage, table_);
   if (resume_state_) {
@@ -152,9 +153,19 @@ const StepReport& StagedRun::step() {
 void StagedRun::finish_stage() {
   const Stage& stage = experiment_.stages[stage_];
   const pso::Result result = swarm_->result();
-  std::vector<int> codes(static_cast<std::size_t>(result.best_position.size()));
+  std::vector<int> codes(stage.coding.dimension());
   for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = static_cast<int>(result.best_position(static_cast<Eigen::Index>(i)));
+  const cdb::BehaviourParams behaviours_before = table_.behaviours.value_or(cdb::BehaviourParams{});
   table_ = stage.coding.decode(table_, codes);
+  std::vector<std::pair<std::string, double>> tuned;
+  if (!stage.behaviours.empty()) {
+    const std::vector<double> values(result.best_position.data() + codes.size(),
+                                     result.best_position.data() + result.best_position.size());
+    table_.behaviours = stage.behaviours.decode(behaviours_before, values);
+    const std::vector<std::string> names = stage.behaviours.names();
+    const std::vector<double> repaired = stage.behaviours.encode(*table_.behaviours);
+    for (std::size_t k = 0; k < names.size(); ++k) tuned.emplace_back(names[k], repaired[k]);
+  }
   const cdb::Controller controller(table_);
   const auto scores = eval::evaluate_table(stage_worlds_[stage_], controller, stage.weights,
                                            batch_options(stage, experiment_.threads));
@@ -165,6 +176,7 @@ void StagedRun::finish_stage() {
   s.file = relative_path(stage.file, table_dir());
   s.coding = stage.coding;
   for (const int bbc : stage.coding.bbcs()) s.rules.push_back(table_.bbcs[static_cast<std::size_t>(bbc)]);
+  s.behaviours = std::move(tuned);
   s.seed = stage.seed;
   s.weights = stage.weights;
   for (std::size_t i = 0; i < scores.size(); ++i) {

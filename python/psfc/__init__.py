@@ -11,12 +11,12 @@ import sys as _sys
 
 from . import _psfc
 from ._psfc import (Controller, Evaluation, ExperimentResult, Field, FieldScore, Percept,
-                    Rollout, RuleTable, evaluate, field_families, generate_fields, load_field,
+                    Rollout, RuleTable, behaviour_parameters, evaluate, field_families, generate_fields, load_field,
                     load_table, pso, rollout, rule_table_from_json, run_experiment, sfcr)
 
 # `import psfc.pso` as well as `psfc.pso`: the submodule lives in the extension.
 _sys.modules[__name__ + ".pso"] = pso
 
 __all__ = ["Controller", "Evaluation", "ExperimentResult", "Field", "FieldScore", "Percept",
-           "Rollout", "RuleTable", "evaluate", "field_families", "generate_fields", "load_field",
+           "Rollout", "RuleTable", "behaviour_parameters", "evaluate", "field_families", "generate_fields", "load_field",
            "load_table", "pso", "rollout", "rule_table_from_json", "run_experiment", "sfcr"]

@@ -10,6 +10,7 @@
 
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/field.hpp"
+#include "psfc/pso/record.hpp"
 
 namespace psfc::python {
 
@@ -30,6 +31,10 @@ struct PyField {
 [[nodiscard]] cdb::RuleTable table_argument(const py::handle& table);
 /// A world from a psfc.Field or a path (str or os.PathLike) of a field file.
 [[nodiscard]] std::shared_ptr<const eval::World> world_argument(const py::handle& field);
+
+/// One iteration of a swarm as a dict: iteration, evaluations, cache_hits, best, mean, diversity,
+/// inertia, elapsed_s (the keys of minimize's "records", and of run_experiment's progress).
+[[nodiscard]] py::dict record_dict(const pso::IterationRecord& r);
 
 void bind_pso(py::module_& m);
 void bind_fields(py::module_& m);

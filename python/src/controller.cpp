@@ -72,6 +72,13 @@ void bind_controller(py::module_& m) {
       .def_readonly("base", &cdb::RuleTable::base)
       .def_readonly("bbc_threshold", &cdb::RuleTable::bbc_threshold)
       .def_property_readonly("provenance", [](const cdb::RuleTable& t) { return from_json_value(t.provenance); })
+      .def_property_readonly(
+          "behaviour_parameters",
+          [](const cdb::RuleTable& t) -> py::object {
+            if (!t.behaviours) return py::none();
+            return from_json_value(cdb::to_json(*t.behaviours));
+          },
+          "the behaviours the table was tuned with (its file's \"behaviour_parameters\"), or None: the defaults")
       .def(
           "codes",
           [](const cdb::RuleTable& t, int bbc) {
@@ -95,6 +102,25 @@ void bind_controller(py::module_& m) {
       "load_table", [](const std::string& path) { return load_table(path); }, py::arg("path"),
       "A rule-table file, or a named table (\"sfcr\"), as psfc-eval's TABLE");
   m.def("sfcr", &cdb::sfcr, "SPEC §4.5: the single fuzzy context rules, the same in every bbc");
+  m.def(
+      "behaviour_parameters",
+      [] {
+        const auto names = cdb::BehaviourParams::parameter_names();
+        const auto bounds = cdb::BehaviourParams::parameter_bounds();
+        const auto defaults = cdb::BehaviourParams{}.to_vector();
+        py::list out;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          py::dict d;
+          d["name"] = names[i];
+          d["default"] = defaults[i];
+          d["lower"] = bounds[i].first;
+          d["upper"] = bounds[i].second;
+          out.append(d);
+        }
+        return out;
+      },
+      "The behaviours' tunable numbers, in their order (experiment \"behaviours\" patterns match these names): "
+      "name, default and search box (lower, upper)");
   m.def(
       "rule_table_from_json", [](const py::dict& d) { return cdb::rule_table_from_json(to_json_value(d), "<dict>"); },
       py::arg("table"), "A rule table from the dict of its file");

@@ -29,17 +29,10 @@ struct ExperimentResult {
 };
 
 py::dict report_dict(const run::StepReport& r) {
-  py::dict d;
+  py::dict d = record_dict(r.record);
   d["stage"] = r.stage;
   d["stage_count"] = r.stage_count;
   d["bbcs"] = r.bbcs;
-  d["iteration"] = r.record.iteration;
-  d["evaluations"] = r.record.evaluations;
-  d["cache_hits"] = r.record.cache_hits;
-  d["best"] = r.record.best;
-  d["mean"] = r.record.mean;
-  d["diversity"] = r.record.diversity;
-  d["inertia"] = r.record.inertia;
   d["stage_iterations"] = r.stage_iterations;
   d["stage_evaluations"] = r.stage_evaluations;
   d["iterations_done"] = r.iterations_done;
@@ -62,7 +55,9 @@ ExperimentResult run_experiment(const std::filesystem::path& path, std::optional
     run::Experiment e = run::load_experiment(path, overrides);
     out.name = e.name;
     out.hash = e.hash;
-    run::StagedRun staged(std::move(e), run::RunOptions{"psfc.run_experiment"});
+    run::RunOptions options;
+    options.tool = "psfc.run_experiment";
+    run::StagedRun staged(std::move(e), options);
     out.done = staged.run([&](const run::StepReport& r) {
       py::gil_scoped_acquire acquire;
       try {

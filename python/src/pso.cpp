@@ -34,19 +34,6 @@ struct MinimizeResult {
   std::vector<pso::IterationRecord> records;
 };
 
-py::dict record_dict(const pso::IterationRecord& r) {
-  py::dict d;
-  d["iteration"] = r.iteration;
-  d["evaluations"] = r.evaluations;
-  d["cache_hits"] = r.cache_hits;
-  d["best"] = r.best;
-  d["mean"] = r.mean;
-  d["diversity"] = r.diversity;
-  d["inertia"] = r.inertia;
-  d["elapsed_s"] = r.elapsed_s;
-  return d;
-}
-
 pso::Problem make_problem(const std::vector<double>& lower, const std::vector<double>& upper,
                           const std::vector<bool>& integer) {
   if (lower.size() != upper.size() || lower.size() != integer.size()) {
@@ -181,6 +168,19 @@ MinimizeResult minimize_builtin(const std::vector<double>& lower, const std::vec
 }
 
 }  // namespace
+
+py::dict record_dict(const pso::IterationRecord& r) {
+  py::dict d;
+  d["iteration"] = r.iteration;
+  d["evaluations"] = r.evaluations;
+  d["cache_hits"] = r.cache_hits;
+  d["best"] = r.best;
+  d["mean"] = r.mean;
+  d["diversity"] = r.diversity;
+  d["inertia"] = r.inertia;
+  d["elapsed_s"] = r.elapsed_s;
+  return d;
+}
 
 void bind_pso(py::module_& m) {
   py::module_ p = m.def_submodule("pso", "libpso: particle swarm optimisation of a batch fitness");

@@ -6,10 +6,13 @@ add_executable(test-cdb
   test_context.cpp
   test_weights.cpp
   test_behaviours.cpp
+  test_behaviour_coding.cpp
   test_rule_table.cpp
   test_fuzzylite_oracle.cpp)
 target_link_libraries(test-cdb PRIVATE psfc::cdb Catch2::Catch2WithMain ${FUZZYLITE_LIBRARY})
 target_include_directories(test-cdb SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+# The oracle also covers the committed tuned table (scripts/behaviours, issue 16).
+target_compile_definitions(test-cdb PRIVATE PSFC_TUNED_TABLE="${PROJECT_SOURCE_DIR}/results/behaviours.json")
 catch_discover_tests(test-cdb TEST_PREFIX "cdb: ")
 
 # Its own executable: it replaces the global operator new to count allocations.

@@ -183,7 +183,21 @@ std::vector<BehaviourParams> parameter_sets() {
     }
   }
   b = BehaviourParams::from_vector(v);
-  return {a, b};
+  // A tuned table as the optimiser writes one: a repaired point of the search box, carried in the
+  // table's "behaviour_parameters" and read back through the table reader.
+  std::vector<double> box(v.size());
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    box[i] = bounds[i].first + (bounds[i].second - bounds[i].first) * std::fmod(0.61 * static_cast<double>(i + 3), 1.0);
+  }
+  RuleTable tuned = sfcr();
+  tuned.behaviours = BehaviourParams::repaired(box);
+  const RuleTable loaded = rule_table_from_json(nlohmann::json::parse(rule_table_text(tuned)), "tuned.json");
+  std::vector<BehaviourParams> sets = {a, b, loaded.behaviours.value()};
+#ifdef PSFC_TUNED_TABLE
+  // The committed tuned table (results/behaviours.json), as psfc-eval and the controller load it.
+  sets.push_back(load_rule_table(PSFC_TUNED_TABLE).behaviours.value());
+#endif
+  return sets;
 }
 
 }  // namespace

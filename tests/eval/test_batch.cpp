@@ -154,3 +154,95 @@ TEST_CASE("evaluate_table: per-field scores equal single rollouts", "[batch]") {
     CHECK(scores[w].reached_all == out.targets[0].reached);
   }
 }
+
+TEST_CASE("batch: rows that carry behaviour parameters drive their own, repaired behaviours", "[batch][behaviours]") {
+  const auto worlds = some_worlds();
+  BatchOptions options;
+  options.threads = 2;
+  options.behaviour_coding = cdb::BehaviourCoding::select({"goal"});
+  const BatchEvaluator eval(worlds, cdb::sfcr(), 7, {}, options);
+  const BatchEvaluator rules_only(worlds, cdb::sfcr(), 7, {});
+  REQUIRE(eval.dimension() == static_cast<std::size_t>(cdb::particle_length(7)) + 12);
+
+  const Eigen::MatrixXd codes = random_particles(7, 3, 77);
+  Eigen::MatrixXd rows(3, static_cast<Eigen::Index>(eval.dimension()));
+  const std::vector<double> defaults = options.behaviour_coding.encode(cdb::BehaviourParams{});
+  for (Eigen::Index r = 0; r < 3; ++r) {
+    rows.row(r).head(codes.cols()) = codes.row(r);
+    for (std::size_t k = 0; k < defaults.size(); ++k) rows(r, codes.cols() + static_cast<Eigen::Index>(k)) = defaults[k];
+  }
+  rows(1, codes.cols() + 0) = 2.5;   // goal.near_full_m above near_zero_m: repaired by sorting
+  rows(2, codes.cols() + 6) = 0.5;   // goal.v_near_ahead_mps
+  Eigen::VectorXd tuned(3), plain(3);
+  eval(rows, tuned);
+  rules_only(codes, plain);
+  CHECK(tuned(0) == plain(0));  // the default behaviours: the same bits as a row without them
+  for (Eigen::Index r = 1; r < 3; ++r) {
+    // Independently: the same codes and behaviours as a table, through evaluate_table.
+    cdb::RuleTable table = rules_only.table_for(codes.row(r).transpose());
+    std::vector<double> goal = defaults;
+    for (std::size_t k = 0; k < goal.size(); ++k) goal[k] = rows(r, codes.cols() + static_cast<Eigen::Index>(k));
+    table.behaviours = options.behaviour_coding.decode(cdb::BehaviourParams{}, goal);
+    CHECK(eval.table_for(rows.row(r).transpose()).behaviours == table.behaviours);
+    double sum = 0.0;
+    for (const FieldScore& s : evaluate_table(worlds, cdb::Controller(table), {})) sum += s.terms.total;
+    CHECK(tuned(r) == sum);
+    CHECK(tuned(r) != plain(r));
+  }
+  CHECK_THROWS_WITH(eval(codes, tuned), Catch::Contains("12 behaviour parameters"));
+}
+
+namespace {
+
+// A distributor that rolls out the pairs in reversed order, split in two "ranks" (odd and even
+// pairs), as psfc::mpi does on several processes: the values must be those of the local loop.
+struct SplitDistributor final : PairDistributor {
+  int calls = 0;
+  void evaluate(const BatchEvaluator& evaluator, const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                std::span<double> values, std::span<int> missed) override {
+    ++calls;
+    for (std::uint32_t parity = 0; parity < 2; ++parity) {
+      std::vector<std::uint32_t> pairs;
+      for (std::size_t k = values.size(); k-- > 0;) {
+        if (k % 2 == parity) pairs.push_back(static_cast<std::uint32_t>(k));
+      }
+      std::vector<double> v(pairs.size());
+      std::vector<int> m(missed.empty() ? 0 : pairs.size());
+      evaluator.evaluate_pairs(positions, pairs, v, m);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        values[pairs[i]] = v[i];
+        if (!missed.empty()) missed[pairs[i]] = m[i];
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("batch: a distributor's pairs, in any order and split, give the local loop's bits", "[batch]") {
+  const auto worlds = some_worlds();
+  BatchOptions noisy;
+  noisy.rollout.noise.std_m = 0.05;  // noise keyed by (field, row): a pair moved elsewhere keeps its draws
+  noisy.rollout.noise.seed = 9;
+  const Eigen::MatrixXd particles = random_particles(7, 5, 77);
+  const BatchEvaluator local(worlds, cdb::sfcr(), 7, {}, noisy);
+  BatchEvaluator spread(worlds, cdb::sfcr(), 7, {}, noisy);
+  auto distributor = std::make_shared<SplitDistributor>();
+  spread.set_distributor(distributor);
+  const auto rows = particles.rows();
+  const auto fields = static_cast<Eigen::Index>(worlds.size());
+  Eigen::MatrixXd a(rows, fields), b(rows, fields), ua(rows, fields), ub(rows, fields);
+  local.evaluate_fields(particles, a, ua);
+  spread.evaluate_fields(particles, b, ub);
+  CHECK(distributor->calls == 1);
+  for (Eigen::Index p = 0; p < rows; ++p) {
+    for (Eigen::Index f = 0; f < fields; ++f) {
+      CHECK(a(p, f) == b(p, f));
+      CHECK(ua(p, f) == ub(p, f));
+    }
+  }
+  std::vector<double> one(1);
+  const std::uint32_t outside = static_cast<std::uint32_t>(rows * fields);
+  CHECK_THROWS_AS(local.evaluate_pairs(particles, std::span<const std::uint32_t>(&outside, 1), one, {}),
+                  std::invalid_argument);
+}

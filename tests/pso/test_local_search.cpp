@@ -205,9 +205,44 @@ TEST_CASE("a local-search state without its flags is refused with the JSON path"
   CHECK_FALSE(Swarm(mixed_ranges(f), integer_options(3, 0)).state_json().contains("local_search"));
 }
 
-TEST_CASE("local_search_stall on a problem with a continuous dimension is refused") {
+TEST_CASE("local search on a mixed problem changes one integer coordinate and keeps the continuous ones") {
+  // Two integer codes and one continuous dimension: f = |x0 - 1| + 2 |x1 + 1| + (x2 - 0.3)^2.
   Problem p;
-  p.variables = {{-1, 1, VariableKind::integer}, {-2, 3, VariableKind::continuous}};
+  p.variables = {{-1, 1, VariableKind::integer}, {-1, 1, VariableKind::integer}, {-2, 3, VariableKind::continuous}};
+  std::vector<Eigen::MatrixXd> batches;
+  p.fitness = [&](const test::Positions& x, test::Fitness f) {
+    batches.emplace_back(x);
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      f(i) = std::abs(x(i, 0) - 1.0) + 2.0 * std::abs(x(i, 1) + 1.0) + (x(i, 2) - 0.3) * (x(i, 2) - 0.3);
+  };
+  Options o = integer_options(5, 1);
+  o.swarm_size = 5;  // a swarm batch has 5 rows, a local search 4
+  o.stopping.max_iterations = 40;
+  Swarm swarm(p, o);
+  std::size_t local_iterations = 0;
+  while (!swarm.done()) {
+    const Eigen::VectorXd best_before = swarm.best().position;
+    const std::size_t before = batches.size();
+    const IterationRecord& r = swarm.step();
+    REQUIRE(batches.size() == before + 1);
+    if (r.iteration == 1 || r.inertia != 0.0) continue;  // a swarm iteration
+    const Eigen::MatrixXd& batch = batches.back();
+    if (batch.rows() != 4) continue;  // Σ (upper − lower) over the two integer dimensions
+    ++local_iterations;
+    for (Eigen::Index i = 0; i < batch.rows(); ++i) {
+      CHECK(batch(i, 2) == best_before(2));  // the continuous coordinate is the best's
+      const int changed = (batch(i, 0) != best_before(0)) + (batch(i, 1) != best_before(1));
+      CHECK(changed == 1);
+    }
+  }
+  CHECK(local_iterations >= 1);
+  CHECK(swarm.best().position(0) == 1.0);
+  CHECK(swarm.best().position(1) == -1.0);
+}
+
+TEST_CASE("local_search_stall on a problem without an integer dimension is refused") {
+  Problem p;
+  p.variables = {{-1, 1, VariableKind::continuous}, {-2, 3, VariableKind::continuous}};
   p.fitness = [](const test::Positions& x, test::Fitness f) { f = x.col(0); };
   CHECK_THROWS_WITH(Swarm(p, integer_options(1, 3)), Catch::Contains("local_search_stall"));
 }

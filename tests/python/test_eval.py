@@ -170,3 +170,23 @@ def test_python_threads_evaluate_at_once_with_the_same_results():
     with ThreadPoolExecutor(4) as pool:
         together = list(pool.map(lambda f: psfc.evaluate("sfcr", [f], threads=1).total, fields))
     assert together == alone
+
+
+def test_a_tuned_table_drives_its_behaviours_as_psfc_eval_does(bin_dir, tmp_path):
+    """A table carrying "behaviour_parameters" (issue 16): the module reads them, and evaluates the
+    table bit for bit as psfc-eval does; the parameter list names the numbers an experiment tunes."""
+    params = psfc.behaviour_parameters()
+    assert len(params) == 43 and params[0]["name"] == "goal.near_full_m"
+    assert all(p["lower"] <= p["default"] <= p["upper"] for p in params)
+    d = psfc.sfcr().to_json()
+    d["behaviour_parameters"] = {"goal": {"near_full_m": 0.45, "v_near_ahead_mps": 0.3}, "obs": {"v_clear_turn_mps": 0.2}}
+    path = tmp_path / "tuned.json"
+    path.write_text(json.dumps(d))
+    table = psfc.load_table(str(path))
+    assert table.behaviour_parameters["goal"]["near_full_m"] == 0.45
+    assert psfc.sfcr().behaviour_parameters is None
+    expected = psfc_eval_json(bin_dir, str(path), FIELD_FILES)
+    got = psfc.evaluate(table, [str(f) for f in FIELD_FILES]).to_dict()
+    assert [f["fitness"] for f in got["fields"]] == [f["fitness"] for f in expected["fields"]]
+    plain = psfc.evaluate(psfc.sfcr(), [str(f) for f in FIELD_FILES]).to_dict()
+    assert [f["fitness"] for f in got["fields"]] != [f["fitness"] for f in plain["fields"]]

@@ -45,6 +45,10 @@ def test_same_seed_same_result_as_psfc_optimize(bin_dir, tmp_path):
     assert len(reports) == 4 and len(r.log.splitlines()) == 1 + 4
     assert [p["iteration"] for p in reports] == [1, 2, 3, 4] and reports[-1]["stage_finished"]
     assert reports[-1]["best"] == r.stages[0]["objective"]
+    # a report holds a swarm record's keys (those of psfc.pso.minimize's records) and the stage's
+    record_keys = {"iteration", "evaluations", "cache_hits", "best", "mean", "diversity", "inertia", "elapsed_s"}
+    assert all(record_keys | {"stage", "stage_count", "bbcs", "stage_finished"} <= set(p) for p in reports)
+    assert all(a["elapsed_s"] <= b["elapsed_s"] for a, b in zip(reports, reports[1:]))
     # another seed, another search (the log differs)
     assert psfc.run_experiment(path, seed=8).log != r.log
 

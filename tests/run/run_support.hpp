@@ -1,4 +1,5 @@
-// What the librun tests share: the shipped fields' folder, a fresh scratch folder, a text file.
+// What the librun tests share: the shipped fields' folder, a fresh scratch folder, a text file,
+// a quoted path.
 #pragma once
 
 #include <chrono>
@@ -20,5 +21,13 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+/// A path as a JSON string, for experiment files written by a test. Appended piecewise: GCC 12's
+/// -Wrestrict misfires on "\"" + std::string + "\"".
+inline std::string quoted(const std::filesystem::path& p) {
+  std::string out(1, '"');
+  out.append(p.string()).push_back('"');
+  return out;
+}
 
 }  // namespace psfc::test

@@ -28,12 +28,7 @@ using test::fresh_dir;
 using test::kFields;
 using test::write_text;
 
-// Appended piecewise: GCC 12's -Wrestrict misfires on "\"" + std::string + "\"".
-std::string quoted_field(const char* name) {
-  std::string out(1, '"');
-  out.append((kFields / name).string()).push_back('"');
-  return out;
-}
+std::string quoted_field(const char* name) { return test::quoted(kFields / name); }
 
 }  // namespace
 

@@ -256,3 +256,22 @@ TEST_CASE("an experiment names generated sets beside field files, hashed by the 
   const run::StageSummary back = run::stage_summary_from_json(summary, "x.json", "");
   CHECK(run::to_json(back) == summary);
 }
+
+TEST_CASE("a checkpoint taken in a stage of several bbcs reads back and resumes to the same bytes", "[run]") {
+  // Regression: the checkpoint reader built the stage's problem from Stage::bbc, which is -1 for
+  // "bbcs": [...], and refused every such checkpoint ("RuleCoding: bbc -1 is outside 0..7").
+  const fs::path dir = fresh_dir("resume-multi");
+  write_text(dir / "m.json", R"({"name": "m", "bbcs": [3, 7], "fields": [")" + (kFields / "field06.json").string() +
+                                 R"("], "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"swarm_size": 4, "max_iterations": 4},
+      "output": {"table": "t.json", "log": "l.csv"}})");
+  const run::Experiment e = run::load_experiment(dir / "m.json");
+  run::StagedRun whole(e);
+  while (!whole.done()) whole.step();
+  run::StagedRun first(e);
+  first.step();
+  const std::string text = run::to_json(first.checkpoint(), e).dump();
+  run::StagedRun resumed(e, run::checkpoint_from_json(nlohmann::json::parse(text), "cp.json", e));
+  while (!resumed.done()) resumed.step();
+  CHECK(resumed.log() == whole.log());
+  CHECK(table_text(resumed.result()) == table_text(whole.result()));
+}

@@ -3,7 +3,9 @@
 # psfc-baseline run tiny: JSON shape, non-negative errors, exit status 2 on a bad command line.
 add_executable(test-baseline test_baseline.cpp)
 target_link_libraries(test-baseline PRIVATE Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
-target_compile_definitions(test-baseline PRIVATE PSFC_BASELINE_EXE="$<TARGET_FILE:psfc-baseline>")
+target_compile_definitions(test-baseline PRIVATE PSFC_BASELINE_EXE="$<TARGET_FILE:psfc-baseline>"
+  PSFC_FIELDS_DIR="${PROJECT_SOURCE_DIR}/experiments/fields" PSFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PSFC_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}" PSFC_HAVE_PAGMO=$<BOOL:${PSFC_PAGMO}>)
 add_dependencies(test-baseline psfc-baseline)
 catch_discover_tests(test-baseline TEST_PREFIX "tools/")
 

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -110,4 +112,46 @@ TEST_CASE("every libpso velocity rule is selectable, comprehensive learning with
   REQUIRE(pure.status == 0);
   CHECK(nlohmann::json::parse(pure.out)["cases"][0]["median"].get<double>() < 1.0);
   CHECK(run("functions --pso-velocity nosuch 2>&1").status == 2);
+}
+
+TEST_CASE("baseline behaviours: every method spends the same budget, libpso never ends worse than the base, runs repeat exactly") {
+  const std::string dir = std::string(PSFC_BUILD_DIR) + "/test-baseline-behaviours";
+  std::filesystem::create_directories(dir);
+  const std::string fields = std::string(PSFC_FIELDS_DIR);
+  {
+    std::FILE* f = std::fopen((dir + "/e.json").c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fprintf(f, R"({"name": "b", "bbcs": "none", "behaviours": ["goal"], "fields": ["%s/field02.json", "%s/field06.json"],
+      "weights": {"c1": 1, "c2": 1, "c3": 1, "c4": 1}, "swarm": {"velocity": "comprehensive_learning", "swarm_size": 6},
+      "output": {"table": "t.json", "log": "l.csv"}})", fields.c_str(), fields.c_str());
+    std::fclose(f);
+  }
+  std::vector<std::string> methods{"libpso", "GN_CRS2_LM", "GN_ESCH"};
+#if PSFC_HAVE_PAGMO
+  methods.emplace_back("CMAES");  // pagmo2's, with its budget ended from outside
+#endif
+  std::string args = "behaviours " + dir + "/e.json --budget 24 --seeds 2 --json --methods";
+  for (const std::string& m : methods) args += " " + m;
+  const Run r = run(args);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["parameters"] == 12);
+  CHECK(j["fields"] == 2);
+  for (const std::string& m : methods) {
+    INFO(m);
+    REQUIRE(j["methods"][m]["runs"].size() == 2);
+    for (const auto& run_record : j["methods"][m]["runs"]) CHECK(run_record["evaluations"] == 24);
+    CHECK(j["methods"][m]["best"].get<double>() <= j["methods"][m]["median"].get<double>());
+  }
+  for (const auto& run_record : j["methods"]["libpso"]["runs"]) CHECK(run_record["best"].get<double>() <= j["base_objective"].get<double>());
+#if PSFC_HAVE_PAGMO
+  // CMA-ES's first population holds the base point, so it cannot end worse either.
+  for (const auto& run_record : j["methods"]["CMAES"]["runs"]) CHECK(run_record["best"].get<double>() <= j["base_objective"].get<double>());
+#endif
+  CHECK(j.contains("libpso_median_at_or_below_best_baseline"));
+  CHECK(run(args).out == r.out);  // the same seeds, the same bits
+
+  const Run misuse = run("behaviours " + std::string(PSFC_SOURCE_DIR) + "/experiments/bbc7.json 2>&1");
+  CHECK(misuse.status == 2);
+  CHECK(misuse.out.find("tunes behaviour parameters only") != std::string::npos);
 }

@@ -247,3 +247,22 @@ TEST_CASE("psfc-eval --set judges a table on an experiment's named set, with its
   CHECK(unknown.status == 2);
   CHECK(unknown.err.find("no set \"nope\" (its sets: \"test\")") != std::string::npos);
 }
+
+TEST_CASE("a table's tuned behaviour parameters drive psfc-eval, and --fll exports them as fuzzylite engines") {
+  const fs::path dir = fresh_dir("eval-tuned");
+  write_text(dir / "tuned.json", R"({"format": "psfc-rule-table", "version": 1, "name": "tuned", "bbcs": [],
+      "behaviour_parameters": {"goal": {"near_full_m": 0.45, "v_near_ahead_mps": 0.3}}})");
+  const auto tuned = run_tool(kExe, (dir / "tuned.json").string() + " " + field("field02") + " " + field("field06") + " --json --fll " + (dir / "fll").string(), dir);
+  INFO(tuned.err);
+  REQUIRE(tuned.status == 0);
+  const auto plain = run_tool(kExe, "sfcr " + field("field02") + " " + field("field06") + " --json", dir);
+  REQUIRE(plain.status == 0);
+  CHECK(nlohmann::json::parse(tuned.out)["total"] != nlohmann::json::parse(plain.out)["total"]);
+  for (const char* b : {"obs", "lwall", "rwall", "goal"}) CHECK(fs::file_size(dir / "fll" / (std::string(b) + ".fll")) > 100);
+  CHECK_THAT(slurp(dir / "fll" / "goal.fll"), Catch::Contains("term: near Trapezoid -inf -inf 0.45 1"));
+  // Without fields, --fll only exports; the default behaviours for a table without parameters.
+  const auto defaults = run_tool(kExe, "sfcr --fll " + (dir / "default").string(), dir);
+  REQUIRE(defaults.status == 0);
+  CHECK_THAT(defaults.out, Catch::Contains("the default behaviours"));
+  CHECK_THAT(slurp(dir / "default" / "goal.fll"), Catch::Contains("term: near Trapezoid -inf -inf 0.3 1"));
+}

@@ -77,6 +77,17 @@ double field_total(const psfc::cdb::RuleTable& table, const std::vector<std::str
   return total;
 }
 
+// Resumes part.json.checkpoint.json in dir (the run of EXPERIMENT with --output part.json
+// --log part.csv) and checks that it ends with the bytes of the uninterrupted full.json/full.csv.
+void check_resume_matches(const fs::path& dir, const std::string& experiment) {
+  const auto resumed = run_tool(
+      optimize(dir, experiment + " -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
+  CHECK(slurp(dir / "part.json") == slurp(dir / "full.json"));
+}
+
 }  // namespace
 
 TEST_CASE("a tiny run writes a rule table and a log that parse and agree with a re-evaluation") {
@@ -145,11 +156,7 @@ TEST_CASE("stopping after N iterations (--stop-after) writes a checkpoint and re
   REQUIRE(fs::exists(dir / "part.json.checkpoint.json"));
   CHECK_FALSE(fs::exists(dir / "part.json"));
   CHECK_FALSE(fs::exists(dir / "part.csv"));
-  const auto resumed = run_tool(optimize(dir, "tiny.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
-  INFO(resumed.err);
-  REQUIRE(resumed.status == 0);
-  CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
-  CHECK(slurp(dir / "part.json") == slurp(dir / "full.json"));
+  check_resume_matches(dir, "tiny.json");
 }
 
 TEST_CASE("a real SIGINT or SIGTERM mid-run writes a checkpoint that resumes to the same bytes") {
@@ -171,14 +178,38 @@ TEST_CASE("a real SIGINT or SIGTERM mid-run writes a checkpoint that resumes to 
     CHECK(WEXITSTATUS(status) == (signal == SIGINT ? 130 : 143));
     REQUIRE(fs::exists(dir / "part.json.checkpoint.json"));
     CHECK_FALSE(fs::exists(dir / "part.json"));
-    const auto resumed = run_tool(optimize(dir, "long.json -q --output part.json --log part.csv --resume part.json.checkpoint.json"), "", dir);
-    INFO(resumed.err);
-    REQUIRE(resumed.status == 0);
-    CHECK(slurp(dir / "part.csv") == slurp(dir / "full.csv"));
-    CHECK(slurp(dir / "part.json") == slurp(dir / "full.json"));
+    check_resume_matches(dir, "long.json");
     fs::remove(dir / "part.json");
     fs::remove(dir / "part.csv");
   }
+}
+
+TEST_CASE("the checkpoint kept by --checkpoint-every survives SIGKILL and resumes to the same bytes, and a finished run removes it") {
+  const fs::path dir = fresh_dir("optimize-checkpoint-every");
+  write_text(dir / "long.json", tiny_experiment(400));
+  REQUIRE(run_tool(optimize(dir, "long.json -q --output full.json --log full.csv"), "", dir).status == 0);
+  const fs::path checkpoint = dir / "part.json.checkpoint.json";
+  psfc::test::Spawned child = psfc::test::spawn_tool(
+      PSFC_OPTIMIZE_EXE, {"long.json", "--output", "part.json", "--log", "part.csv", "--checkpoint-every", "0.02"}, dir);
+  REQUIRE(child.read_line().rfind("psfc-optimize: ", 0) == 0);
+  for (int i = 0; i < 500 && !fs::exists(checkpoint); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  REQUIRE(fs::exists(checkpoint));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(child.pid, SIGKILL);  // no handler runs: only the kept checkpoint is left
+  const int status = child.wait();
+  REQUIRE(WIFSIGNALED(status));
+  REQUIRE(fs::exists(checkpoint));
+  CHECK_FALSE(fs::exists(dir / "part.json"));
+  check_resume_matches(dir, "long.json");
+
+  // Written after every iteration (0 s apart): the same bytes, and no checkpoint left behind.
+  const auto every = run_tool(optimize(dir, "long.json -q --output every.json --log every.csv --checkpoint-every 0.000001"), "", dir);
+  INFO(every.err);
+  REQUIRE(every.status == 0);
+  CHECK(slurp(dir / "every.csv") == slurp(dir / "full.csv"));
+  CHECK(slurp(dir / "every.json") == slurp(dir / "full.json"));
+  CHECK_FALSE(fs::exists(dir / "every.json.checkpoint.json"));
+  CHECK(run_tool(optimize(dir, "long.json -q --checkpoint-every -1"), "", dir).status == 2);
 }
 
 TEST_CASE("a staged experiment resumes mid-stage and between stages to the same bytes") {

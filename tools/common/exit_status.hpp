@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -25,28 +26,38 @@
 
 namespace psfc::tools {
 
+/// What a failed body would have printed, and its status (text empty: the body's own status).
+/// For the MPI runs, where every rank reads the inputs but only rank 0 may print.
+struct Failure {
+  int status = 0;
+  std::string text;  ///< the lines run_tool prints on stderr, each ending in '\n'
+};
+
+template <class Body>
+Failure capture_failure(std::string_view tool, std::string_view usage, std::string_view input, Body&& body) {
+  const std::string name(tool);
+  try {
+    return {body(), ""};
+  } catch (const CLI::ValidationError& e) {
+    return {2, name + ": " + e.what() + "\n" + std::string(usage) + "\n"};
+  } catch (const io::InputError& e) {
+    return {2, name + ": " + e.what() + "\n"};
+  } catch (const std::invalid_argument& e) {
+    return {2, name + ": " + e.what() + "\n"};
+  } catch (const std::bad_alloc&) {
+    return {2, name + ": " + std::string(input) +
+                   ": out of memory (the input is too large for this machine; see the simulator's limits in the README)\n"};
+  } catch (const std::exception& e) {
+    return {1, name + ": " + e.what() + "\n"};
+  }
+}
+
 template <class Body>
 int run_tool(std::string_view tool, std::string_view usage, std::string_view input, Body&& body) noexcept {
   try {
-    try {
-      return body();
-    } catch (const CLI::ValidationError& e) {
-      std::cerr << tool << ": " << e.what() << "\n" << usage << "\n";
-      return 2;
-    } catch (const io::InputError& e) {
-      std::cerr << tool << ": " << e.what() << "\n";
-      return 2;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << tool << ": " << e.what() << "\n";
-      return 2;
-    } catch (const std::bad_alloc&) {
-      std::cerr << tool << ": " << input
-                << ": out of memory (the input is too large for this machine; see the simulator's limits in the README)\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << tool << ": " << e.what() << "\n";
-      return 1;
-    }
+    const Failure failure = capture_failure(tool, usage, input, std::forward<Body>(body));
+    std::cerr << failure.text;
+    return failure.status;
   } catch (...) {  // writing the message itself failed
     return 1;
   }

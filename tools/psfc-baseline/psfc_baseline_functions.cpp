@@ -141,6 +141,8 @@ double run_libpso(const Shifted& f, std::size_t dim, double bound, const Functio
   return pso::minimize(pso::Problem::box(dim, -bound, bound, batch), options).best_fitness;
 }
 
+}  // namespace
+
 const std::map<std::string, nlopt::algorithm>& nlopt_methods() {
   static const std::map<std::string, nlopt::algorithm> all{{"GN_CRS2_LM", nlopt::GN_CRS2_LM},
                                                            {"GN_ISRES", nlopt::GN_ISRES},
@@ -149,6 +151,8 @@ const std::map<std::string, nlopt::algorithm>& nlopt_methods() {
                                                            {"LN_SBPLX", nlopt::LN_SBPLX}};
   return all;
 }
+
+namespace {
 
 struct NloptTracker {
   const Shifted* f;

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include <CLI/CLI.hpp>
+#include <nlopt.hpp>
 
 namespace psfc::baseline {
 
@@ -29,6 +32,10 @@ struct FunctionsOptions {
   std::size_t pso_refresh_gap = 0;   ///< libpso comprehensive_learning refreshing gap; 0 = default
   std::size_t overhead_evaluations = 400000;  ///< evaluations of the trivial 30-D overhead run
 };
+
+/// The NLopt methods the baselines compare with, by name: GN_CRS2_LM, GN_ISRES, GN_ESCH,
+/// GN_DIRECT_L (global, derivative-free) and LN_SBPLX (local).
+const std::map<std::string, nlopt::algorithm>& nlopt_methods();
 
 /// Adds the `functions` subcommand to `app`, filling `options` when it is parsed.
 CLI::App* add_functions_command(CLI::App& app, FunctionsOptions& options);

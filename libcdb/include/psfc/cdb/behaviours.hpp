@@ -124,6 +124,22 @@ struct BehaviourParams {
   // A box for a continuous search: breakpoints within sensible ranges, consequents within the
   // limits. A point in the box may still fail validate() (e.g. near_full >= near_zero).
   static std::vector<std::pair<double, double>> parameter_bounds();
+  // Any vector of parameter_names().size() finite numbers made valid, so that a search over the
+  // box wastes no evaluation on a penalty (std::invalid_argument for a wrong length or a
+  // non-finite number). The rule, in this order:
+  //   1. each number is clamped to its parameter_bounds() range;
+  //   2. a width that must be positive (wall.angle_band_m, obs.balance_band_m) and is below
+  //      kRepairGap becomes kRepairGap;
+  //   3. each ordered pair (goal.near_full_m < goal.near_zero_m, goal.side_peak_rad <
+  //      goal.behind_full_rad, wall.distance_band_m < wall.reference_m, obs.very_near_full_m <
+  //      obs.very_near_zero_m) that is out of order is sorted, its lower value raised to
+  //      kRepairGap where it must be positive (side_peak, distance_band), and when the two are
+  //      then closer than kRepairGap the upper one is moved up to lower + kRepairGap (or, at the
+  //      top of its range, the lower one down).
+  // A point of the box that already passes validate() comes back unchanged, so repair never
+  // moves a point the search may legitimately hold, and repairing twice changes nothing more.
+  static BehaviourParams repaired(std::span<const double> values, TNorm t_norm = TNorm::min);
+  static constexpr double kRepairGap = 0.01;  // [m] or [rad]: the narrowest term repair makes
   friend bool operator==(const BehaviourParams&, const BehaviourParams&) = default;
 };
 

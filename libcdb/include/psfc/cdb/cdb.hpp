@@ -13,6 +13,7 @@
 // Bad rule-table files throw io::InputError, whose what() is "FILE: JSON_PATH: message".
 
 #include "psfc/cdb/bbc.hpp"
+#include "psfc/cdb/behaviour_coding.hpp"
 #include "psfc/cdb/behaviours.hpp"
 #include "psfc/cdb/context.hpp"
 #include "psfc/cdb/controller.hpp"

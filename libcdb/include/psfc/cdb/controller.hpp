@@ -34,9 +34,12 @@ struct StepSummary {
 
 class Controller {
  public:
-  // Throws std::invalid_argument when the table fails validate(const RuleTable&) or the
-  // behaviour parameters fail BehaviourParams::validate().
-  explicit Controller(RuleTable table, BehaviourParams behaviours = {});
+  // The table's own behaviours (RuleTable::behaviours), else the defaults. Throws
+  // std::invalid_argument when the table fails validate(const RuleTable&) or the behaviour
+  // parameters fail BehaviourParams::validate().
+  explicit Controller(RuleTable table);
+  // These behaviours, whatever the table carries.
+  Controller(RuleTable table, BehaviourParams behaviours);
 
   // Hot path: no allocation, no I/O. Only behaviours with a positive weight are evaluated.
   Command command(const Percept& percept) const noexcept;

@@ -23,12 +23,16 @@ class RuleCoding {
   explicit RuleCoding(std::vector<int> bbcs);
   static RuleCoding single(int bbc) { return RuleCoding({bbc}); }
   static RuleCoding all();  ///< bbc0 ... bbc7
+  /// No bbc, no code: a stage that tunes only the behaviours (BehaviourCoding).
+  static RuleCoding none();
 
   [[nodiscard]] const std::vector<int>& bbcs() const noexcept { return bbcs_; }
   [[nodiscard]] bool is_single() const noexcept { return bbcs_.size() == 1; }
   /// Codes in all: the sum of the bbcs' particle lengths.
   [[nodiscard]] std::size_t dimension() const noexcept { return dimension_; }
-  /// "7" for one bbc, "all" for the eight in order, else the bbcs joined by "+" ("3+7").
+  [[nodiscard]] bool is_none() const noexcept { return bbcs_.empty(); }
+  /// "7" for one bbc, "all" for the eight in order, "none" for none, else the bbcs joined by
+  /// "+" ("3+7").
   [[nodiscard]] std::string label() const;
 
   /// `base` with these bbcs' rules taken from `codes` (each −1, 0 or 1; std::invalid_argument
@@ -40,6 +44,7 @@ class RuleCoding {
   friend bool operator==(const RuleCoding&, const RuleCoding&) = default;
 
  private:
+  RuleCoding() = default;
   std::vector<int> bbcs_;
   std::size_t dimension_ = 0;
 };

@@ -9,14 +9,21 @@
 //    "t_norm": "min", "bbc_threshold": 0.0, "base": "sfcr",
 //    "bbcs": [{"bbc": 7, "codes": {"obs": [1,0,0,0,0], "lwall": [0,1,0,0,0],
 //                                  "rwall": [0,0,1,0,0], "goal": [-1,-1,-1,0,0]}}],
+//    "behaviour_parameters": {"t_norm": "min", "goal": {...}, "wall": {...}, "obs": {...}},
+//                                                                        (optional)
 //    "provenance": {...any object...}}
 //
 // Missing memberships keep Table I, missing t_norm is "min", missing bbc_threshold is 0. The
 // file may list a subset of the bbcs; the others come from the named base table ("base",
 // default "sfcr"). Saving writes all eight bbcs, so a saved file stands on its own.
+// "behaviour_parameters" carries the four behaviours' parameters a table was tuned with
+// (BehaviourParams' JSON; missing keys keep the defaults). A table without it drives the default behaviours, so
+// every file written before the key existed loads and runs as before; it is written only when
+// set.
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "psfc/cdb/bbc.hpp"
+#include "psfc/cdb/behaviours.hpp"
 #include "psfc/cdb/memberships.hpp"
 #include "psfc/cdb/rule_codes.hpp"
 
@@ -40,6 +48,7 @@ struct RuleTable {
   std::array<BbcRules, kBbcCount> bbcs{};  // the rules of bbc0 .. bbc7
   std::string base = "sfcr";          // named table that supplied the bbcs not in the file
   std::array<bool, kBbcCount> from_file{};  // true: this bbc's rules were read from the file
+  std::optional<BehaviourParams> behaviours;  // the behaviours it was tuned with; none: the defaults
   nlohmann::json provenance = nlohmann::json::object();  // who made it: experiment, seed, fitness...
   friend bool operator==(const RuleTable&, const RuleTable&) = default;
 };

@@ -145,12 +145,13 @@ struct Options {
   /// strategy does. Not in SPEC §5; measured with local_search_stall in results/baseline-rules.md.
   double mutation_probability = 0.0;
   MutationCentre mutation_centre = MutationCentre::position;  ///< what a mutation changes
-  /// Local search on the swarm's best (a memetic step; all-integer problems only), 0 = off (the
-  /// default: every run is bit-identical to one without the option). When the best has not
-  /// improved for this many iterations in a row, the next iteration moves no particle: its batch
-  /// is the best's neighbourhood, every vector differing from it in one coordinate (each other
-  /// value of that coordinate's range, Σ (upper − lower) rows, cached and budgeted like any
-  /// batch). A better neighbour becomes the best and the personal best of the particle that held
+  /// Local search on the swarm's best (a memetic step on the integer dimensions; integer or
+  /// mixed problems), 0 = off (the default: every run is bit-identical to one without the
+  /// option). When the best has not improved for this many iterations in a row, the next
+  /// iteration moves no particle: its batch is the best's neighbourhood, every vector differing
+  /// from it in one integer coordinate (each other value of that coordinate's range, Σ (upper −
+  /// lower) rows over the integer dimensions; continuous coordinates stay the best's), cached
+  /// (all-integer problems) and budgeted like any batch). A better neighbour becomes the best and the personal best of the particle that held
   /// the best (the first with the lowest personal-best fitness), and the descent goes on from it
   /// in the next iteration; when no neighbour is better, the best is a local optimum and the
   /// swarm moves again until it finds a new best and that stalls in turn. A local-search

@@ -17,6 +17,8 @@
 //    "swarm": {"swarm_size": 20, "max_iterations": 15, ...},     (libpso's options, see stage_swarm_defaults)
 //    "protect": {"penalty": 100},                                (see Protection)
 //    "objective": {"aggregate": "sum"},                          (see Objective)
+//    "behaviours": ["goal"],                                     (optional: tune these behaviour
+//                                                               parameters too; Stage::behaviours)
 //    "seed": 1, "threads": 2, "sonar_noise_std_m": 0.0,        (threads: >= 1, absent = all cores)
 //    "output": {"table": "results/bbc7.json", "log": "results/bbc7-log.csv"}}
 // A staged file replaces bbc/fields/weights/swarm/protect/sonar_noise_std_m by
@@ -37,6 +39,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "psfc/cdb/behaviour_coding.hpp"
 #include "psfc/cdb/rule_coding.hpp"
 #include "psfc/cdb/rule_table.hpp"
 #include "psfc/eval/fitness.hpp"
@@ -98,8 +101,14 @@ struct Stage {
   std::filesystem::path file;                     ///< the stage's experiment file
   int bbc = 7;                                    ///< "bbc": 0..7; -1 for a stage of several bbcs
   /// The codes the stage searches: "bbc": N (that bbc's particle), or "bbcs": [..] or "all"
-  /// (their particles one after the other, judged on the whole table at once).
+  /// (their particles one after the other, judged on the whole table at once), or "none".
   cdb::RuleCoding coding = cdb::RuleCoding::single(7);
+  /// "behaviours": the behaviour parameters the stage tunes after the codes, continuous, in
+  /// their parameter_bounds() box: "all", or an array of names, groups ("goal") and prefixes
+  /// ("wall.v_mps[*"); see cdb::BehaviourCoding. Empty (absent): the table's behaviours are
+  /// kept. With "bbcs": "none" the stage tunes only them (a continuous problem), else the codes
+  /// and the behaviours jointly (a mixed integer/continuous problem).
+  cdb::BehaviourCoding behaviours;
   Objective objective;                            ///< "objective"
   std::size_t noise_repeats = 1;                  ///< "noise_repeats": each training field under this many noise draws (with sonar_noise_std_m > 0)
   std::vector<FieldSource> fields;                ///< "fields": files resolved against `file`, and generated sets
@@ -160,6 +169,9 @@ struct Experiment {
 /// libpso options of a stage: its swarm with the stage's seed, and the base codes as particle 0
 /// when seed_base.
 [[nodiscard]] pso::Options swarm_options(const Stage& stage, const cdb::RuleTable& base);
+/// The base table as a point of the stage's search space: its codes, then its behaviour
+/// parameters (the defaults when it carries none) clamped to the box.
+[[nodiscard]] std::vector<double> base_position(const Stage& stage, const cdb::RuleTable& base);
 
 /// The evaluation fields of an experiment: its "evaluation" fields, else the union of the
 /// stages' fields in order of first appearance.

@@ -16,7 +16,8 @@
 // Exactness shortcut: a field whose base rollout never enters one of the stage's bbcs drives the
 // same trajectory whatever those bbcs' codes are (the controller reads only the active bbc's
 // rules), so its fitness is the base value and it is not rolled out again. Without sonar noise
-// this is exact to the bit; with noise (keyed by rollout) every field is rolled out.
+// this is exact to the bit; with noise (keyed by rollout), or when the stage tunes behaviour
+// parameters, every field is rolled out.
 #pragma once
 
 #include <filesystem>
@@ -46,6 +47,9 @@ pso::Problem stage_problem(const cdb::RuleCoding& coding, pso::BatchFitness fitn
 inline pso::Problem stage_problem(int bbc, pso::BatchFitness fitness) {
   return stage_problem(cdb::RuleCoding::single(bbc), std::move(fitness));
 }
+/// The whole space of a stage: its codes, then its behaviour parameters (Stage::behaviours) as
+/// continuous variables in their box.
+pso::Problem stage_problem(const Stage& stage, pso::BatchFitness fitness);
 
 class StageObjective {
  public:
@@ -58,6 +62,13 @@ class StageObjective {
   /// libpso's batch signature (psfc::pso::BatchFitness).
   void operator()(const Eigen::Ref<const Eigen::MatrixXd>& positions,
                   Eigen::Ref<Eigen::VectorXd> fitness) const;
+
+  /// Routes the swarm's batches (not the base rollouts of the constructor, which every process
+  /// runs itself) through `distributor`: how an MPI driver spreads them over ranks.
+  void set_distributor(const std::shared_ptr<eval::PairDistributor>& distributor) {
+    if (training_.evaluator) training_.evaluator->set_distributor(distributor);
+    if (protected_.evaluator) protected_.evaluator->set_distributor(distributor);
+  }
 
   /// The base codes' objective (no penalty by construction, unless protect.against is given).
   double base_objective() const noexcept { return base_objective_; }

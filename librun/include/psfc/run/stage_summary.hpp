@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -43,12 +44,16 @@ struct StageSummary {
   /// The codes found, one entry per bbc of the coding, in its order (the active behaviours'
   /// codes matter).
   std::vector<cdb::BbcRules> rules;
+  /// The behaviour parameters the stage tuned, by name, with the values found (empty for a
+  /// stage of rule codes only).
+  std::vector<std::pair<std::string, double>> behaviours;
 };
 
 /// The provenance form: {"stage", "name", "file", "bbc", "seed", "weights", "fields", "fitness",
 /// "terms", "objective", "base_objective", "evaluations", "cache_hits", "iterations",
 /// "stop_reason", "codes" (per active behaviour), "rules" (in words)}. A stage of several bbcs
-/// has "bbcs" instead of "bbc", and "codes" and "rules" per bbc ("bbc0": {...}, ...).
+/// has "bbcs" instead of "bbc", and "codes" and "rules" per bbc ("bbc0": {...}, ...); a stage
+/// that tuned behaviour parameters adds "behaviours": {name: value}.
 [[nodiscard]] nlohmann::json to_json(const StageSummary& summary);
 /// Reads that form back (a checkpoint's finished stages); every fault is an io::InputError at
 /// `pointer` in `file`.

@@ -49,6 +49,10 @@ struct StepReport {
 /// Settings that do not change the result.
 struct RunOptions {
   std::string tool = "psfc-optimize";  ///< the provenance's "tool"
+  /// Where each stage's swarm batches are rolled out (StageObjective::set_distributor); null:
+  /// this process's OpenMP threads. psfc::mpi gives one per rank, every rank stepping its own
+  /// StagedRun of the same experiment in lockstep.
+  std::shared_ptr<eval::PairDistributor> distributor;
 };
 
 class StagedRun {
